@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+# C is required: VTK's MPI module fails to configure without it (shared/notes/platform.md).
+project(freetrim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FREETRIM_NATIVE "Compile with -march=native (not portable)" OFF)
+option(FREETRIM_SANITIZE "Build with AddressSanitizer and UBSan (use with Debug)" OFF)
+
+# Portable -O3 by default; warnings on everywhere.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FREETRIM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(FREETRIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_package(GTest REQUIRED)
+
+# Source directory as a compile-time constant, for tests and defaults that locate cases/.
+set(FREETRIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(solver)
+add_subdirectory(meshgen)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

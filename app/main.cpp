@@ -1,0 +1,114 @@
+// freetrim: the command-line program. One subcommand per job; each has --help.
+#include <CLI/CLI.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+#include "io/case_file.hpp"
+#include "io/case_schema.hpp"
+#include "mesh/raw_mesh.hpp"
+#include "mesh_step.hpp"
+
+namespace {
+
+struct CaseArgs {
+  std::string case_path, level, out;
+  bool json = false;
+};
+
+void add_case_args(CLI::App* cmd, CaseArgs& a) {
+  cmd->add_option("case", a.case_path, "Case file (JSON), e.g. cases/note_case3.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--level", a.level, "Mesh level, overriding the case file's")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  cmd->add_option("--out", a.out, "Output folder (default: the case's output.dir)");
+  cmd->add_flag("--json", a.json, "End stdout with one line of JSON: the summary");
+}
+
+ft::io::Case load(const CaseArgs& a) {
+  ft::io::Case c = ft::io::load_case(a.case_path);
+  if (!a.level.empty()) ft::io::override_mesh_level(c, a.level);
+  return c;
+}
+
+std::string out_dir(const CaseArgs& a, const ft::io::Case& c) {
+  return a.out.empty() ? c.output.dir : a.out;
+}
+
+int cmd_mesh(const CaseArgs& a) {
+  const ft::io::Case c = load(a);
+  const auto step = ft::app::run_mesh_step(c, out_dir(a, c), true);
+  if (a.json) std::cout << step.summary.dump() << "\n";
+  return 0;
+}
+
+int cmd_run(const CaseArgs& a) {
+  const ft::io::Case c = load(a);
+  std::cout << "case " << c.source << ": " << c.geometry.body << " at Mach " << c.flow.mach
+            << ", alpha " << c.flow.alpha_deg << " deg, dynamics " << c.dynamics.mode
+            << ", time made nondimensional with the "
+            << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound"
+                                                     : "free-stream speed")
+            << "\n";
+  auto step = ft::app::run_mesh_step(c, out_dir(a, c), true);
+  step.summary["status"] = "meshed; the flow solver is not implemented yet";
+  std::cout << "freetrim run: stopped after meshing: the flow solver is not implemented yet.\n";
+  if (a.json) std::cout << step.summary.dump() << "\n";
+  return 0;
+}
+
+int cmd_schema(bool json) {
+  const auto& schema = ft::io::case_schema();
+  if (json) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const auto& k : schema)
+      j.push_back({{"key", k.path}, {"type", ft::io::describe_type(k)}, {"default", k.default_value},
+                   {"required", k.required}, {"doc", k.doc}});
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& k : schema) {
+    std::cout << std::left << std::setw(36) << k.path << " " << ft::io::describe_type(k) << "\n"
+              << std::setw(37) << "" << k.doc << "\n"
+              << std::setw(37) << "" << (k.required ? "required" : "default " + k.default_value.dump())
+              << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"freetrim: trim angle of attack of a reentry capsule by free oscillation "
+               "(ALE Euler on deforming tetrahedral meshes)"};
+  app.require_subcommand(1);
+
+  CaseArgs mesh_args, run_args;
+  auto* mesh = app.add_subcommand("mesh", "Mesh a case's fluid domain (or import its mesh file) "
+                                          "and write the mesh and its quality summary");
+  add_case_args(mesh, mesh_args);
+  auto* run = app.add_subcommand("run", "Run a case: mesh, then solve (the solver is not "
+                                        "implemented yet: stops after meshing)");
+  add_case_args(run, run_args);
+  bool schema_json = false;
+  auto* schema = app.add_subcommand("schema", "List every case-file key with its type and default");
+  schema->add_flag("--json", schema_json, "As JSON");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*mesh) return cmd_mesh(mesh_args);
+    if (*run) return cmd_run(run_args);
+    if (*schema) return cmd_schema(schema_json);
+  } catch (const ft::io::CaseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const ft::mesh::MeshError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,132 @@
+#include "mesh_step.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "case_geometry.hpp"
+#include "io/mesh_files.hpp"
+#include "io/native_mesh.hpp"
+#include "mesh/quality.hpp"
+
+namespace ft::app {
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+  std::ofstream out(path);
+  out << std::setw(2) << j << "\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+}  // namespace
+
+MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbose) {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(out_dir);
+  write_json(out_dir + "/case.json", c.resolved);
+
+  const geom::AxisymmetricBody body = meshgen::body_from_case(c);
+  const meshgen::MesherOptions opt = meshgen::mesher_options_from_case(c);
+  meshgen::MesherTimings timings;
+  mesh::RawMesh raw;
+  std::string source;
+  if (!c.mesh.file.empty()) {
+    source = c.mesh.file;
+    if (verbose) std::cout << "reading mesh " << source << "\n" << std::flush;
+    raw = io::read_mesh_file(source);
+  } else {
+    source = c.source + " (" + c.mesh.level + " mesh)";
+    if (verbose)
+      std::cout << "meshing " << body.name() << ", level " << c.mesh.level << " (size scale "
+                << c.mesh.size_scale << "), far field radius " << opt.farfield_radius
+                << " D ...\n" << std::flush;
+    raw = meshgen::mesh_fluid_domain(body, opt, &timings);
+  }
+  const double mesh_seconds = seconds_since(t0);
+  MeshStep step{mesh::TetMesh::build(std::move(raw), source), {}};
+  const mesh::TetMesh& m = step.mesh;
+  const double build_seconds = seconds_since(t0) - mesh_seconds;
+
+  const mesh::QualitySummary q = mesh::mesh_quality(m);
+  const meshgen::BodyFit fit = meshgen::body_fit(m, body);
+  double fluid_volume = 0;
+  for (double v : m.volume) fluid_volume += v;
+  const double R = opt.farfield_radius;
+  const double exact_fluid_volume = 4.0 / 3.0 * M_PI * R * R * R - body.volume();
+
+  const std::string ftm = out_dir + "/mesh.ftm", vtu = out_dir + "/mesh.vtu";
+  const mesh::RawMesh written = m.to_raw();
+  io::write_native_mesh(ftm, written);
+  io::write_vtu_mesh(vtu, written);
+
+  auto& s = step.summary;
+  s["case"] = c.source;
+  s["body"] = body.name();
+  s["mesh_source"] = c.mesh.file.empty() ? "generated" : c.mesh.file;
+  s["level"] = c.mesh.file.empty() ? c.mesh.level : "file";
+  s["size_scale"] = c.mesh.size_scale;
+  s["nodes"] = m.n_nodes();
+  s["cells"] = m.n_cells();
+  s["faces"] = m.n_faces();
+  s["boundary_faces"] = m.n_boundary_faces();
+  s["body_faces"] = m.count_boundary_faces(mesh::kBody);
+  s["farfield_faces"] = m.count_boundary_faces(mesh::kFarField);
+  s["edges"] = m.edges.size();
+  s["min_dihedral_deg"] = q.min_dihedral_deg;
+  s["max_dihedral_deg"] = q.max_dihedral_deg;
+  s["min_radius_ratio"] = q.min_radius_ratio;
+  s["mean_radius_ratio"] = q.mean_radius_ratio;
+  s["min_dihedral_histogram"] = {{"0-5", q.dihedral_histogram[0]}, {"5-10", q.dihedral_histogram[1]},
+                                 {"10-15", q.dihedral_histogram[2]}, {"15-20", q.dihedral_histogram[3]},
+                                 {"20-30", q.dihedral_histogram[4]}, {"30-90", q.dihedral_histogram[5]}};
+  s["min_cell_volume"] = q.min_volume;
+  s["max_body_vertex_error"] = fit.max_vertex_error;
+  s["body_vertices"] = fit.body_vertices;
+  s["body_area_mesh"] = fit.surface_area;
+  s["body_area_exact"] = body.surface_area();
+  s["body_volume_mesh"] = fit.enclosed_volume;
+  s["body_volume_exact"] = body.volume();
+  s["fluid_volume_mesh"] = fluid_volume;
+  s["fluid_volume_exact"] = exact_fluid_volume;
+  s["reoriented_cells"] = m.reoriented_cells;
+  s["mesh_memory_bytes"] = m.memory_bytes();
+  s["mesher_refine_seconds"] = timings.refine_seconds;
+  s["mesher_optimise_seconds"] = timings.optimise_seconds;
+  s["build_seconds"] = build_seconds;
+  s["seconds"] = seconds_since(t0);
+  s["peak_rss_mib"] = peak_rss_mib();
+  s["files"] = {ftm, vtu, out_dir + "/case.json", out_dir + "/mesh_summary.json"};
+  write_json(out_dir + "/mesh_summary.json", s);
+
+  if (verbose) {
+    std::cout << std::setprecision(4)
+              << "  " << m.n_nodes() << " nodes, " << m.n_cells() << " tetrahedra, "
+              << m.count_boundary_faces(mesh::kBody) << " body and "
+              << m.count_boundary_faces(mesh::kFarField) << " far-field faces\n"
+              << "  dihedral angles " << q.min_dihedral_deg << " .. " << q.max_dihedral_deg
+              << " deg, radius ratio min " << q.min_radius_ratio << " mean " << q.mean_radius_ratio << "\n"
+              << "  body vertices within " << fit.max_vertex_error << " D of the surface; body area "
+              << fit.surface_area << " (exact " << body.surface_area() << "), fluid volume "
+              << fluid_volume << " (exact " << exact_fluid_volume << ")\n"
+              << "  " << s["seconds"].get<double>() << " s (mesher " << timings.refine_seconds << " + "
+              << timings.optimise_seconds << " s optimisation), peak memory " << peak_rss_mib()
+              << " MiB\n  wrote " << ftm << ", " << vtu << "\n";
+  }
+  return step;
+}
+
+}  // namespace ft::app

@@ -1,0 +1,21 @@
+#pragma once
+// From a case to the body and the mesher's options, and how well a mesh fits its body.
+#include "axisymmetric_body.hpp"
+#include "body_mesher.hpp"
+#include "io/case_file.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace ft::meshgen {
+
+geom::AxisymmetricBody body_from_case(const io::Case& c);
+MesherOptions mesher_options_from_case(const io::Case& c);
+
+struct BodyFit {
+  mesh::Index body_vertices = 0;
+  double max_vertex_error = 0;  // largest |signed distance| of a body vertex
+  double surface_area = 0;      // of the body triangles
+  double enclosed_volume = 0;   // by the body triangles (divergence theorem)
+};
+BodyFit body_fit(const mesh::TetMesh& m, const geom::AxisymmetricBody& body);
+
+}  // namespace ft::meshgen

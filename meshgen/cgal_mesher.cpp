@@ -1,0 +1,208 @@
+// The CGAL Mesh_3 translation unit (about 60 s and 3 GB to compile: keep it alone).
+//
+// The fluid domain is the implicit region f(p) < 0 with f = max(|p - c| - R, -d_body(p)):
+// inside the far-field sphere and outside the body. Mesh_3 needs protected features to seed
+// the body surface (shared/notes/platform.md): the body's feature circles (its maximum-diameter
+// circle and any sharp edge) and one great circle of the far field are protected polylines.
+// Determinism: CGAL's default random generator is reseeded (as make_mesh_3 does), the domain gets its own
+// seeded generator, and perturbation/exudation run without a time limit (by default their
+// limit is the refinement time, which would make the result depend on the machine's speed).
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_domain_with_polyline_features_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <unordered_map>
+
+#include "body_mesher.hpp"
+
+namespace ft::meshgen {
+
+double Sizing::at_distance(double d) const {
+  return scale * std::min(max_size, wall_size + growth * std::max(0.0, d));
+}
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Domain = CGAL::Mesh_domain_with_polyline_features_3<CGAL::Labeled_mesh_domain_3<K>>;
+using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
+using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
+using Criteria = CGAL::Mesh_criteria_3<Tr>;
+using Polyline = std::vector<Point>;
+constexpr double kSeedSpacing = 3.0;  // body seeds, in wall sizes
+
+// Points on the body surface about `spacing` apart (rings along the profile), away from the
+// protected feature circles (their protecting balls must stay empty).
+std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, double spacing) {
+  std::vector<Eigen::Vector3d> seeds;
+  for (const auto& seg : body.segments()) {
+    const int n = std::max(1, int(std::ceil(seg.length() / spacing)));
+    for (int i = 0; i < n; ++i) {
+      const geom::Vec2 q = seg.point((i + 0.5) / n);
+      bool near_feature = false;
+      for (const auto& f : body.features())
+        near_feature |= std::hypot(q.x() - f.x, q.y() - f.r) < 1.5 * spacing;
+      if (near_feature) continue;
+      const int m = std::max(1, int(std::ceil(2 * M_PI * q.y() / spacing)));
+      for (int k = 0; k < m; ++k) {
+        const double phi = 2 * M_PI * (k + 0.5 * (i % 2)) / m;
+        seeds.emplace_back(q.x(), q.y() * std::cos(phi), q.y() * std::sin(phi));
+      }
+    }
+  }
+  return seeds;
+}
+
+Eigen::Vector3d vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+// Size fields of Mesh_3: functors of (point, dimension, index).
+struct EdgeSizeField {
+  const geom::AxisymmetricBody* body;
+  const Sizing* sizing;
+  K::FT operator()(const Point& p, const int, const Domain::Index&) const {
+    return sizing->at_distance(body->signed_distance(vec(p)));
+  }
+};
+// Facets: the body's size, and on the far field a smaller one than the cells there, so that the
+// flat facets cut little volume off the sphere (the gap grows with the facet size squared).
+struct FacetSizeField {
+  EdgeSizeField size;
+  Eigen::Vector3d centre;
+  double farfield_radius;
+  K::FT operator()(const Point& p, const int dim, const Domain::Index& index) const {
+    const double h = size(p, dim, index);
+    if ((vec(p) - centre).norm() > 0.5 * farfield_radius)
+      return std::min(h, size.sizing->scale * size.sizing->farfield_facet_size);
+    return h;
+  }
+};
+struct SurfaceToleranceField {
+  Eigen::Vector3d centre;
+  double farfield_radius;
+  const Sizing* sizing;
+  K::FT operator()(const Point& p, const int, const Domain::Index&) const {
+    // On the far field the size alone decides; on the body the tolerance refines curved parts.
+    if ((vec(p) - centre).norm() > 0.5 * farfield_radius) return 10.0;
+    return sizing->surface_tolerance * sizing->scale * sizing->scale;
+  }
+};
+
+Polyline circle(const Eigen::Vector3d& centre, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
+                double r, double spacing) {
+  const int n = std::max(24, int(std::ceil(2 * M_PI * r / spacing)));
+  Polyline line;
+  for (int i = 0; i < n; ++i) {
+    const double phi = 2 * M_PI * i / n;
+    const Eigen::Vector3d p = centre + r * (std::cos(phi) * u + std::sin(phi) * v);
+    line.emplace_back(p.x(), p.y(), p.z());
+  }
+  line.push_back(line.front());
+  return line;
+}
+}  // namespace
+
+mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const MesherOptions& opt,
+                                MesherTimings* timings) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const Eigen::Vector3d c = opt.farfield_centre;
+  const double R = opt.farfield_radius;
+  std::function<K::FT(const Point&)> domain_function = [&body, c, R](const Point& p) {
+    const Eigen::Vector3d q = vec(p);
+    return std::max((q - c).norm() - R, -body.signed_distance(q));
+  };
+  namespace params = CGAL::parameters;
+  CGAL::Random domain_rng(0);
+  Domain domain = Domain::create_implicit_mesh_domain(
+      domain_function, K::Sphere_3(Point(c.x(), c.y(), c.z()), 1.1 * 1.1 * R * R),
+      params::relative_error_bound = 1e-9, params::p_rng = &domain_rng);
+
+  std::vector<Polyline> features;
+  const double h_wall = opt.sizing.at_distance(0.0);
+  for (const auto& f : body.features())
+    features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall));
+  features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R)));
+  domain.add_features(features.begin(), features.end());
+
+  const EdgeSizeField size{&body, &opt.sizing};
+  const FacetSizeField facet_size{size, c, R};
+  const SurfaceToleranceField tolerance{c, R, &opt.sizing};
+  Criteria criteria(params::edge_size = size, params::facet_angle = 25.0,
+                    params::facet_size = facet_size, params::facet_distance = tolerance,
+                    params::cell_radius_edge_ratio = 2.0, params::cell_size = size);
+  // As make_mesh_3 does, but with seeds on the body surface besides the protected features.
+  // With features only, Mesh_3 adds no other surface points once the far field has restricted
+  // facets, and its own initial points (rays from the bounding sphere's centre) find nothing
+  // either: a ray from the centre of gravity, inside the body, to beyond the far field has both
+  // ends outside the domain. Then a Voronoi edge that crosses the thin body twice is never
+  // seen, and the body is not meshed.
+  CGAL::get_default_random() = CGAL::Random(0);
+  C3t3 c3t3;
+  CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+  const auto surface = domain.index_from_surface_patch_index(Domain::Surface_patch_index(0, 1));
+  const auto weighted = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
+  for (const Eigen::Vector3d& p : body_seeds(body, kSeedSpacing * h_wall)) {
+    const Tr::Vertex_handle v = c3t3.triangulation().insert(weighted(Point(p.x(), p.y(), p.z())));
+    if (v == Tr::Vertex_handle()) continue;  // hidden by a protecting ball
+    c3t3.set_dimension(v, 2);
+    c3t3.set_index(v, surface);
+  }
+  CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(),
+                      params::no_reset_c3t3());
+  const auto t1 = clock::now();
+  if (opt.sliver_bound_deg > 0) {
+    CGAL::perturb_mesh_3(c3t3, domain, params::time_limit = 0,
+                         params::sliver_bound = opt.sliver_bound_deg);
+    CGAL::exude_mesh_3(c3t3, params::time_limit = 0, params::sliver_bound = opt.sliver_bound_deg);
+  }
+  const auto t2 = clock::now();
+
+  // Extract: vertices numbered in first-touch order of the cells in the complex.
+  mesh::RawMesh m;
+  std::unordered_map<Tr::Vertex_handle, mesh::Index> index_of;
+  auto index = [&](Tr::Vertex_handle v) {
+    auto [it, inserted] = index_of.try_emplace(v, mesh::Index(m.nodes.size()));
+    if (inserted) m.nodes.push_back(vec(v->point().point()));
+    return it->second;
+  };
+  for (auto cell = c3t3.cells_in_complex_begin(); cell != c3t3.cells_in_complex_end(); ++cell)
+    m.tets.push_back({index(cell->vertex(0)), index(cell->vertex(1)), index(cell->vertex(2)),
+                      index(cell->vertex(3))});
+  // The boundary is that of the cells in the complex: a face of a fluid cell whose neighbour is
+  // not a fluid cell. (Mesh_3's facets_in_complex can miss a few of these, which would leave the
+  // tetrahedra with untagged boundary faces.)
+  size_t not_in_surface = 0;
+  for (auto cell = c3t3.cells_in_complex_begin(); cell != c3t3.cells_in_complex_end(); ++cell)
+    for (int i = 0; i < 4; ++i) {
+      if (c3t3.is_in_complex(cell->neighbor(i))) continue;
+      if (!c3t3.is_in_complex(Tr::Cell_handle(cell), i)) ++not_in_surface;
+      std::array<mesh::Index, 3> tri;
+      for (int k = 0, n = 0; k < 4; ++k)
+        if (k != i) tri[n++] = index(cell->vertex(k));
+      // Orient out of the fluid: away from the fluid cell's fourth vertex.
+      const Eigen::Vector3d a = m.nodes[tri[0]], b = m.nodes[tri[1]], cc = m.nodes[tri[2]];
+      const Eigen::Vector3d opposite = vec(cell->vertex(i)->point().point());
+      if ((b - a).cross(cc - a).dot(a - opposite) < 0) std::swap(tri[1], tri[2]);
+      const Eigen::Vector3d centroid = (a + b + cc) / 3.0;
+      m.boundary_faces.push_back(tri);
+      m.boundary_tags.push_back((centroid - c).norm() > 0.5 * R ? mesh::kFarField : mesh::kBody);
+    }
+  const auto t3 = clock::now();
+  if (timings) {
+    auto s = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    timings->refine_seconds = s(t0, t1);
+    timings->optimise_seconds = s(t1, t2);
+    timings->extract_seconds = s(t2, t3);
+    timings->boundary_faces_off_surface = not_in_surface;
+  }
+  return m;
+}
+
+}  // namespace ft::meshgen

@@ -1,0 +1,23 @@
+# The solver core: no VTK, no CGAL (fast to compile, easy to test).
+add_library(ft_core
+  mesh/tet_mesh.cpp
+  mesh/renumber.cpp
+  mesh/quality.cpp
+  mesh/box_mesh.cpp
+  io/case_schema.cpp
+  io/case_file.cpp
+  io/native_mesh.cpp
+)
+target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+# The edge: mesh files through VTK (.vtu) and the Gmsh library (.msh), and the dispatcher by
+# file extension. Only this library and the viz/ one see VTK.
+add_library(ft_mesh_files
+  io/vtu_mesh.cpp
+  io/gmsh_mesh.cpp
+  io/mesh_files.cpp
+)
+target_include_directories(ft_mesh_files PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(ft_mesh_files PUBLIC ft_core PRIVATE ${VTK_LIBRARIES} ${GMSH_LIBRARY})
+vtk_module_autoinit(TARGETS ft_mesh_files MODULES ${VTK_LIBRARIES})

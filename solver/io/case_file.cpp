@@ -1,0 +1,257 @@
+#include "case_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "case_schema.hpp"
+
+namespace ft::io {
+
+namespace {
+using J = nlohmann::ordered_json;
+
+std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
+
+[[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& what) {
+  throw CaseError(source + ": key " + in_quotes(path) + ": " + what);
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string child_of(const std::string& path, const std::string& prefix) {
+  // The name directly below `prefix` on the way to `path`, or "" if path is not below prefix.
+  const std::string head = prefix.empty() ? "" : prefix + ".";
+  if (path.compare(0, head.size(), head) != 0) return "";
+  const std::string rest = path.substr(head.size());
+  return rest.substr(0, rest.find('.'));
+}
+
+bool is_section(const std::string& path) {
+  for (const auto& k : case_schema())
+    if (k.path.size() > path.size() && k.path.compare(0, path.size() + 1, path + ".") == 0)
+      return true;
+  return false;
+}
+
+std::string show(const J& v) {
+  std::string s = v.dump();
+  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+void check_value(const SchemaKey& k, const J& v, const std::string& source) {
+  const std::string expected = "expected " + describe_type(k) + ", got " + show(v);
+  auto check_range = [&](double x) {
+    const bool low = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
+    if (!std::isfinite(x) || low || !(x <= k.max)) fail(source, k.path, expected);
+  };
+  switch (k.type) {
+    case KeyType::Number:
+      if (!v.is_number()) fail(source, k.path, expected);
+      check_range(v.get<double>());
+      break;
+    case KeyType::Integer:
+      if (!v.is_number_integer()) fail(source, k.path, expected);
+      check_range(v.get<double>());
+      break;
+    case KeyType::String:
+      if (!v.is_string()) fail(source, k.path, expected);
+      break;
+    case KeyType::OptionalString:
+      if (!v.is_string() && !v.is_null()) fail(source, k.path, expected);
+      break;
+    case KeyType::Bool:
+      if (!v.is_boolean()) fail(source, k.path, expected);
+      break;
+    case KeyType::Vec3:
+      if (!v.is_array() || v.size() != 3) fail(source, k.path, expected);
+      for (const auto& x : v)
+        if (!x.is_number() || !std::isfinite(x.get<double>())) fail(source, k.path, expected);
+      break;
+    case KeyType::Choice: {
+      if (!v.is_string()) fail(source, k.path, expected);
+      const auto s = v.get<std::string>();
+      if (std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end()) {
+        std::string hint = closest_name(s, k.choices);
+        fail(source, k.path, expected + (hint.empty() ? "" : " (did you mean " + in_quotes(hint) + "?)"));
+      }
+      break;
+    }
+  }
+}
+
+void validate_object(const J& obj, const std::string& prefix, const std::string& source) {
+  for (const auto& [key, value] : obj.items()) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (const SchemaKey* k = find_schema_key(path)) {
+      check_value(*k, value, source);
+    } else if (is_section(path)) {
+      if (!value.is_object()) fail(source, path, "expected an object (a section), got " + show(value));
+      validate_object(value, path, source);
+    } else {
+      std::set<std::string> siblings;
+      for (const auto& k : case_schema()) {
+        const std::string c = child_of(k.path, prefix);
+        if (!c.empty()) siblings.insert(c);
+      }
+      const std::string hint = closest_name(key, {siblings.begin(), siblings.end()});
+      std::string where = prefix.empty() ? "at the top level" : "in section " + in_quotes(prefix);
+      fail(source, path,
+           "unknown key " + where + (hint.empty() ? "" : " (did you mean " + in_quotes(hint) + "?)"));
+    }
+  }
+}
+
+const J* lookup(const J& root, const std::string& path) {
+  const J* node = &root;
+  std::istringstream parts(path);
+  for (std::string part; std::getline(parts, part, '.');) {
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &(*node)[part];
+  }
+  return node;
+}
+
+J& place(J& root, const std::string& path) {
+  J* node = &root;
+  std::istringstream parts(path);
+  for (std::string part; std::getline(parts, part, '.');) node = &(*node)[part];
+  return *node;
+}
+
+Eigen::Vector3d vec3(const J& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+
+Case from_resolved(const J& r, const std::string& source) {
+  Case c;
+  c.source = source;
+  c.resolved = r;
+  c.name = r["name"];
+  const J& g = r["geometry"];
+  c.geometry.body = g["body"];
+  c.geometry.nose_radius = g["capsule"]["nose_radius"];
+  c.geometry.max_radius = g["capsule"]["max_radius"];
+  c.geometry.shoulder_radius = g["capsule"]["shoulder_radius"];
+  c.geometry.cone_half_angle_deg = g["capsule"]["cone_half_angle_deg"];
+  c.geometry.cone_length = g["capsule"]["cone_length"];
+  c.geometry.aft = g["capsule"]["aft"];
+  c.geometry.sphere_radius = g["sphere"]["radius"];
+  c.geometry.sharp_cone_half_angle_deg = g["cone"]["half_angle_deg"];
+  c.geometry.sharp_cone_length = g["cone"]["length"];
+  c.geometry.center_of_gravity = vec3(g["center_of_gravity"]);
+  const J& m = r["mesh"];
+  c.mesh.level = m["level"];
+  c.mesh.size_scale = m["size_scale"];
+  c.mesh.file = m["file"].is_null() ? "" : m["file"].get<std::string>();
+  c.mesh.farfield_radius = m["farfield_radius"];
+  c.mesh.wall_size = m["wall_size"];
+  c.mesh.growth = m["growth"];
+  c.mesh.max_size = m["max_size"];
+  c.mesh.farfield_facet_size = m["farfield_facet_size"];
+  c.mesh.surface_tolerance = m["surface_tolerance"];
+  c.mesh.sliver_bound_deg = m["sliver_bound_deg"];
+  const J& f = r["flow"];
+  c.flow.mach = f["mach"];
+  c.flow.gamma = f["gamma"];
+  c.flow.alpha_deg = f["alpha_deg"];
+  c.flow.reference_velocity = f["reference_velocity"];
+  c.flow.flux = f["flux"];
+  c.flow.order = f["order"];
+  c.flow.limiter = f["limiter"];
+  c.flow.cfl = f["cfl"];
+  const J& d = r["dynamics"];
+  c.dynamics.mode = d["mode"];
+  c.dynamics.inertia = d["inertia"];
+  c.dynamics.damping = d["damping"];
+  c.dynamics.trim_window = d["trim_window"];
+  c.dynamics.trim_rate_tol = d["trim_rate_tol"];
+  c.dynamics.trim_cm_tol = d["trim_cm_tol"];
+  c.output.dir = r["output"]["dir"];
+  return c;
+}
+}  // namespace
+
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = edit_distance(word, c);
+    if (d < best_d) { best_d = d; best = c; }
+  }
+  return best;
+}
+
+Case parse_case(const std::string& text, const std::string& source) {
+  J in;
+  try {
+    in = J::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw CaseError(source + ": not valid JSON: " + e.what());
+  }
+  if (!in.is_object()) throw CaseError(source + ": a case file must hold a JSON object");
+  validate_object(in, "", source);
+
+  J resolved = J::object();
+  for (const auto& k : case_schema()) {
+    const J* given = lookup(in, k.path);
+    if (!given && k.required)
+      fail(source, k.path, "missing; it must be given (" + describe_type(k) + "): " + k.doc);
+    place(resolved, k.path) = given ? *given : k.default_value;
+  }
+  // Derived values, so that the echo holds what is actually used.
+  if (resolved["name"].get<std::string>().empty()) {
+    const std::string stem = std::filesystem::path(source).stem().string();
+    resolved["name"] = stem.empty() || stem == "<string>" ? "case" : stem;
+  }
+  const std::string level = resolved["mesh"]["level"];
+  if (level != "custom") {
+    if (lookup(in, "mesh.size_scale"))
+      fail(source, "mesh.size_scale", "only used with mesh.level \"custom\" (the level is " +
+                                          in_quotes(level) + ")");
+    resolved["mesh"]["size_scale"] = mesh_level_scale(level);
+  }
+  // A relative mesh file is relative to the case file's folder.
+  if (resolved["mesh"]["file"].is_string() && source != "<string>") {
+    const std::filesystem::path file = resolved["mesh"]["file"].get<std::string>();
+    if (file.is_relative())
+      resolved["mesh"]["file"] =
+          (std::filesystem::path(source).parent_path() / file).lexically_normal().string();
+  }
+  if (resolved["output"]["dir"].is_null())
+    resolved["output"]["dir"] = "reports/runs/" + resolved["name"].get<std::string>();
+  return from_resolved(resolved, source);
+}
+
+Case load_case(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), path);
+}
+
+}  // namespace ft::io
+
+namespace ft::io {
+void override_mesh_level(Case& c, const std::string& level) {
+  const SchemaKey* k = find_schema_key("mesh.level");
+  if (std::find(k->choices.begin(), k->choices.end(), level) == k->choices.end() || level == "custom")
+    throw CaseError("--level " + level + ": expected coarse, medium or fine");
+  c.mesh.level = level;
+  c.mesh.size_scale = mesh_level_scale(level);
+  c.resolved["mesh"]["level"] = level;
+  c.resolved["mesh"]["size_scale"] = c.mesh.size_scale;
+}
+}  // namespace ft::io

@@ -1,0 +1,68 @@
+#pragma once
+// Case files (JSON): read, validated against case_schema(), resolved with defaults, and turned
+// into a typed Case. Every error names the file and the key.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace ft::io {
+
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Case {
+  std::string name;
+  std::string source;  // file the case came from ("<string>" when parsed from text)
+  struct Geometry {
+    std::string body;  // capsule | sphere | cone
+    double nose_radius, max_radius, shoulder_radius, cone_half_angle_deg, cone_length;
+    std::string aft;   // sphere | flat
+    double sphere_radius;
+    double sharp_cone_half_angle_deg, sharp_cone_length;
+    Eigen::Vector3d center_of_gravity;
+  } geometry;
+  struct Mesh {
+    std::string level;
+    double size_scale;  // resolved: from the level, or the case's value for level 'custom'
+    std::string file;   // empty: generate
+    double farfield_radius, wall_size, growth, max_size, farfield_facet_size, surface_tolerance;
+    double sliver_bound_deg;
+  } mesh;
+  struct Flow {
+    double mach, gamma, alpha_deg;
+    std::string reference_velocity, flux, limiter;
+    int order;
+    double cfl;
+  } flow;
+  struct Dynamics {
+    std::string mode;
+    double inertia, damping;
+    int trim_window;
+    double trim_rate_tol, trim_cm_tol;
+  } dynamics;
+  struct Output {
+    std::string dir;
+  } output;
+
+  // Every value in use, defaults filled in, in schema order: what runs echo to their folder.
+  nlohmann::ordered_json resolved;
+};
+
+// Read and validate a case file. Throws CaseError naming the file and the key.
+Case load_case(const std::string& path);
+// Validate a JSON text; `source` names it in messages.
+Case parse_case(const std::string& text, const std::string& source);
+
+// Closest name to `word` among `candidates` (edit distance), or "" if none is close.
+std::string closest_name(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace ft::io
+
+namespace ft::io {
+// Use another named mesh level than the case file's (the command line's --level); the echo
+// (Case::resolved) follows.
+void override_mesh_level(Case& c, const std::string& level);
+}  // namespace ft::io

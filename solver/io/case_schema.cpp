@@ -1,0 +1,185 @@
+#include "case_schema.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ft::io {
+
+namespace {
+using J = nlohmann::ordered_json;
+
+SchemaKey num(std::string path, double def, double lo, double hi, std::string doc,
+              bool lo_exclusive = false) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::Number;
+  k.default_value = def;
+  k.min = lo;
+  k.max = hi;
+  k.min_exclusive = lo_exclusive;
+  k.doc = std::move(doc);
+  return k;
+}
+SchemaKey integer(std::string path, long def, long lo, long hi, std::string doc) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::Integer;
+  k.default_value = def;
+  k.min = double(lo);
+  k.max = double(hi);
+  k.doc = std::move(doc);
+  return k;
+}
+SchemaKey choice(std::string path, std::string def, std::vector<std::string> choices,
+                 std::string doc) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::Choice;
+  k.default_value = def.empty() ? J() : J(def);
+  k.required = def.empty();
+  k.choices = std::move(choices);
+  k.doc = std::move(doc);
+  return k;
+}
+SchemaKey text(std::string path, std::string def, std::string doc) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::String;
+  k.default_value = def;
+  k.doc = std::move(doc);
+  return k;
+}
+SchemaKey optional_text(std::string path, std::string doc) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::OptionalString;
+  k.default_value = nullptr;
+  k.doc = std::move(doc);
+  return k;
+}
+SchemaKey vec3(std::string path, J def, std::string doc) {
+  SchemaKey k;
+  k.path = std::move(path);
+  k.type = KeyType::Vec3;
+  k.default_value = std::move(def);
+  k.doc = std::move(doc);
+  return k;
+}
+
+constexpr bool kExclusive = true;
+
+std::vector<SchemaKey> build() {
+  // Lengths in reference lengths D (maximum diameter), angles in degrees; capsule values
+  // from shared/reference/capsule.md (Hirschel & Weiland 2009).
+  return {
+      text("name", "", "Case name; default: the case file's name without extension"),
+      choice("geometry.body", "capsule", {"capsule", "sphere", "cone"}, "Body to mesh"),
+      num("geometry.capsule.nose_radius", 1.20002, 0, 100, "Heat-shield sphere radius Rn [D]",
+          kExclusive),
+      num("geometry.capsule.max_radius", 0.50005, 0, 100, "Maximum radius Rmax [D]", kExclusive),
+      num("geometry.capsule.shoulder_radius", 0.05011, 0, 100, "Shoulder torus radius rs [D]",
+          kExclusive),
+      num("geometry.capsule.cone_half_angle_deg", 33.0, 0, 90, "Afterbody cone half-angle [deg]",
+          kExclusive),
+      num("geometry.capsule.cone_length", 0.68055, 0, 100, "Afterbody cone axial length [D]",
+          kExclusive),
+      choice("geometry.capsule.aft", "sphere", {"sphere", "flat"},
+             "Aft closure: sphere tangent to the cone, or a flat disc"),
+      num("geometry.sphere.radius", 0.5, 0, 100, "Sphere radius [D]", kExclusive),
+      num("geometry.cone.half_angle_deg", 15.0, 0, 90, "Sharp cone half-angle [deg]", kExclusive),
+      num("geometry.cone.length", 1.0, 0, 100, "Sharp cone axial length [D]", kExclusive),
+      vec3("geometry.center_of_gravity", J::array({0.26502, 0.0, -0.03500}),
+           "Centre of gravity in body axes (x aft from the apex, z in the pitch plane) [D]"),
+
+      choice("mesh.level", "medium", {"coarse", "medium", "fine", "custom"},
+             "Mesh level; each level about doubles the cell count of the one before"),
+      num("mesh.size_scale", 1.0, 0.05, 20, "Size factor for level 'custom' (named levels set it)"),
+      optional_text("mesh.file", "Use this mesh (.ftm, .vtu or Gmsh .msh) instead of meshing"),
+      num("mesh.farfield_radius", 5.0, 1.5, 100,
+          "Far-field sphere radius, centred at the centre of gravity [D]"),
+      // Sizes are CGAL Mesh_3 bounds (facet surface-ball and cell circumradius); edges come out
+      // about 1.5 times longer. All scale with mesh.size_scale.
+      num("mesh.wall_size", 0.028, 1e-4, 10, "Mesh size at the body at scale 1 [D]", kExclusive),
+      num("mesh.growth", 0.17, 0, 5, "Growth of the mesh size per unit distance from the body"),
+      num("mesh.max_size", 0.5, 1e-3, 50, "Largest mesh size at scale 1 [D]", kExclusive),
+      num("mesh.farfield_facet_size", 0.3, 1e-3, 50,
+          "Facet size on the far-field sphere at scale 1 (bounds the volume the flat facets cut "
+          "off the sphere) [D]", kExclusive),
+      num("mesh.surface_tolerance", 0.0015, 1e-6, 1,
+          "Largest facet-to-surface distance on the body at scale 1 [D]", kExclusive),
+      num("mesh.sliver_bound_deg", 15.0, 0, 30,
+          "Perturbation and exudation aim for no dihedral angle below this [deg]"),
+
+      num("flow.mach", 4.0, 0, 30, "Free-stream Mach number", kExclusive),
+      num("flow.gamma", 1.4, 1, 3, "Ratio of specific heats", kExclusive),
+      num("flow.alpha_deg", 15.0, -180, 180, "(Initial) angle of attack [deg]"),
+      choice("flow.reference_velocity", "", {"freestream", "sound"},
+             "Velocity that makes time nondimensional: free-stream speed or speed of sound "
+             "(required: the note does not say which it used)"),
+      choice("flow.flux", "van_leer", {"van_leer", "steger_warming"},
+             "Flux-vector splitting (note eq. 7)"),
+      integer("flow.order", 2, 1, 2, "Spatial order: 1 or 2 (reconstruction of eq. 8-9)"),
+      choice("flow.limiter", "minmod", {"minmod", "none"}, "Limiter of eq. 10-12"),
+      num("flow.cfl", 0.8, 0, 10, "CFL number", kExclusive),
+
+      choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed"},
+             "Body motion: fixed, free pitch oscillation, or prescribed pitching"),
+      num("dynamics.inertia", 0.1, 0, 1e6, "Pitch inertia I_z [rho D^5]", kExclusive),
+      num("dynamics.damping", 0.03, 0, 1e6,
+          "Artificial damping c, T_z = -c omega [rho U_ref D^4]"),
+      integer("dynamics.trim_window", 500, 1, 1000000, "Steps n of the trim criterion (eq. 13)"),
+      num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
+          kExclusive),
+      num("dynamics.trim_cm_tol", 1e-4, 0, 1, "Bound on |Cm| (eq. 13)", kExclusive),
+
+      optional_text("output.dir", "Output folder; default reports/runs/<name>"),
+  };
+}
+}  // namespace
+
+const std::vector<SchemaKey>& case_schema() {
+  static const std::vector<SchemaKey> schema = build();
+  return schema;
+}
+
+const SchemaKey* find_schema_key(const std::string& path) {
+  for (const auto& k : case_schema())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::string describe_type(const SchemaKey& k) {
+  std::ostringstream s;
+  auto range = [&] {
+    if (k.min > -1e299) s << (k.min_exclusive ? " > " : " >= ") << k.min;
+    if (k.max < 1e299) s << (k.min > -1e299 ? " and <= " : " <= ") << k.max;
+  };
+  switch (k.type) {
+    case KeyType::Number: s << "number"; range(); break;
+    case KeyType::Integer: s << "integer"; range(); break;
+    case KeyType::String: s << "string"; break;
+    case KeyType::OptionalString: s << "string or null"; break;
+    case KeyType::Bool: s << "true or false"; break;
+    case KeyType::Vec3: s << "array of 3 numbers"; break;
+    case KeyType::Choice: {
+      s << "one of {";
+      for (size_t i = 0; i < k.choices.size(); ++i) s << (i ? ", " : "") << '"' << k.choices[i] << '"';
+      s << "}";
+      break;
+    }
+  }
+  return s.str();
+}
+
+}  // namespace ft::io
+
+namespace ft::io {
+double mesh_level_scale(const std::string& level) {
+  const double r = std::cbrt(2.0);
+  if (level == "coarse") return r;
+  if (level == "medium") return 1.0;
+  if (level == "fine") return 1.0 / r;
+  throw std::invalid_argument("unknown mesh level '" + level + "'");
+}
+}  // namespace ft::io

@@ -1,0 +1,35 @@
+#pragma once
+// The case-file schema: every key a case file may hold, its type, its default and its valid
+// range. This table is the one place where defaults live; validation, the echoed case and
+// `freetrim schema` are all generated from it.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ft::io {
+
+enum class KeyType { Number, Integer, String, Bool, Choice, Vec3, OptionalString };
+
+struct SchemaKey {
+  std::string path;  // dotted: "flow.mach"
+  KeyType type;
+  nlohmann::ordered_json default_value;  // null with required = true: the key must be given
+  bool required = false;
+  double min = -1e300, max = 1e300;      // numbers and integers
+  bool min_exclusive = false;
+  std::vector<std::string> choices;      // Choice
+  std::string doc;
+};
+
+const std::vector<SchemaKey>& case_schema();
+const SchemaKey* find_schema_key(const std::string& path);
+std::string describe_type(const SchemaKey& k);  // "number > 0", "one of {a, b}", ...
+
+}  // namespace ft::io
+
+namespace ft::io {
+// Size factor of a named mesh level: each level has about twice the cells of the coarser one,
+// so sizes differ by 2^(1/3) ~ 1.26 (the refinement ratio of the mesh-sensitivity study).
+double mesh_level_scale(const std::string& level);
+}  // namespace ft::io

@@ -1,0 +1,112 @@
+// Import of Gmsh meshes (.msh, any version Gmsh reads; format 4 is the current one) through
+// Debian's Gmsh library. The mesh must hold linear tetrahedra and physical surface groups named
+// "body" and "farfield" whose triangles cover the boundary.
+#include <gmsh.h>
+
+#include <mutex>
+#include <unordered_map>
+
+#include "mesh_files.hpp"
+
+namespace ft::io {
+
+using mesh::MeshError;
+
+namespace {
+constexpr int kGmshTriangle = 2, kGmshTetrahedron = 4;
+
+// Gmsh is one global state: one session at a time, always finalised.
+std::mutex gmsh_mutex;
+struct GmshSession {
+  GmshSession() {
+    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
+    gmsh::option::setNumber("General.Terminal", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+};
+}  // namespace
+
+mesh::RawMesh read_gmsh_mesh(const std::string& path) {
+  std::lock_guard<std::mutex> lock(gmsh_mutex);
+  GmshSession session;
+  try {
+    gmsh::open(path);
+  } catch (const std::exception& e) {
+    throw MeshError(path + ": Gmsh cannot read it: " + e.what());
+  } catch (...) {
+    std::string last;
+    gmsh::logger::getLastError(last);
+    throw MeshError(path + ": Gmsh cannot read it: " + last);
+  }
+
+  mesh::RawMesh m;
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coord, param;
+  gmsh::model::mesh::getNodes(node_tags, coord, param, -1, -1, false, false);
+  if (node_tags.empty()) throw MeshError(path + ": the Gmsh file holds no mesh nodes");
+  std::unordered_map<std::size_t, mesh::Index> index_of;
+  index_of.reserve(node_tags.size());
+  m.nodes.resize(node_tags.size());
+  for (size_t i = 0; i < node_tags.size(); ++i) {
+    index_of[node_tags[i]] = mesh::Index(i);
+    m.nodes[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
+  }
+  auto node = [&](std::size_t tag) {
+    auto it = index_of.find(tag);
+    if (it == index_of.end())
+      throw MeshError(path + ": an element refers to node " + std::to_string(tag) + ", which does not exist");
+    return it->second;
+  };
+
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> elem_tags, elem_nodes;
+  gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 3, -1);
+  for (size_t k = 0; k < types.size(); ++k) {
+    if (types[k] != kGmshTetrahedron) {
+      std::string name;
+      int dim, order, nn, npv;
+      std::vector<double> local;
+      gmsh::model::mesh::getElementProperties(types[k], name, dim, order, nn, local, npv);
+      throw MeshError(path + ": holds " + std::to_string(elem_tags[k].size()) + " volume elements of type '" +
+                      name + "'; freetrim needs linear tetrahedra only");
+    }
+    for (size_t e = 0; e < elem_tags[k].size(); ++e)
+      m.tets.push_back({node(elem_nodes[k][4 * e]), node(elem_nodes[k][4 * e + 1]),
+                        node(elem_nodes[k][4 * e + 2]), node(elem_nodes[k][4 * e + 3])});
+  }
+  if (m.tets.empty()) throw MeshError(path + ": the Gmsh file holds no tetrahedra");
+
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, 2);
+  std::string found;
+  bool have_body = false, have_farfield = false;
+  for (const auto& [dim, group] : groups) {
+    std::string name;
+    gmsh::model::getPhysicalName(dim, group, name);
+    found += (found.empty() ? "" : ", ") + (name.empty() ? std::to_string(group) : "'" + name + "'");
+    int32_t tag;
+    if (name == "body") { tag = mesh::kBody; have_body = true; }
+    else if (name == "farfield") { tag = mesh::kFarField; have_farfield = true; }
+    else continue;
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, group, entities);
+    for (int entity : entities) {
+      gmsh::model::mesh::getElements(types, elem_tags, elem_nodes, 2, entity);
+      for (size_t k = 0; k < types.size(); ++k) {
+        if (types[k] != kGmshTriangle)
+          throw MeshError(path + ": physical surface '" + name + "' holds elements that are not 3-node triangles");
+        for (size_t e = 0; e < elem_tags[k].size(); ++e) {
+          m.boundary_faces.push_back({node(elem_nodes[k][3 * e]), node(elem_nodes[k][3 * e + 1]),
+                                      node(elem_nodes[k][3 * e + 2])});
+          m.boundary_tags.push_back(tag);
+        }
+      }
+    }
+  }
+  if (!have_body || !have_farfield)
+    throw MeshError(path + ": the mesh needs physical surface groups named \"body\" and \"farfield\"" +
+                    " (found: " + (found.empty() ? "none" : found) + ")");
+  return m;
+}
+
+}  // namespace ft::io

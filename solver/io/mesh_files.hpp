@@ -1,0 +1,19 @@
+#pragma once
+// Mesh files by extension: .ftm (native), .vtu (VTK XML, boundary triangles tagged with the
+// cell array "boundary_tag"), .msh (Gmsh, import only; physical surfaces "body" and
+// "farfield"). Every failure is a mesh::MeshError that names the file and what is wrong.
+#include <string>
+
+#include "mesh/raw_mesh.hpp"
+
+namespace ft::io {
+
+mesh::RawMesh read_mesh_file(const std::string& path);
+void write_mesh_file(const std::string& path, const mesh::RawMesh& m);
+
+// The formats, for callers that know which they want.
+void write_vtu_mesh(const std::string& path, const mesh::RawMesh& m);
+mesh::RawMesh read_vtu_mesh(const std::string& path);
+mesh::RawMesh read_gmsh_mesh(const std::string& path);
+
+}  // namespace ft::io

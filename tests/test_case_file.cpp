@@ -1,0 +1,122 @@
+// Case files: validated on load, with errors that name the file and the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/case_file.hpp"
+#include "io/case_schema.hpp"
+
+using ft::io::Case;
+using ft::io::CaseError;
+using ft::io::parse_case;
+
+namespace {
+const std::string kMinimal = R"({"flow": {"reference_velocity": "freestream"}})";
+
+// The message of the CaseError that parsing `text` throws ("" if none).
+std::string error_of(const std::string& text) {
+  try {
+    parse_case(text, "cases/x.json");
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CaseFile, DefaultsComeFromTheSchemaAndAreEchoed) {
+  const Case c = parse_case(kMinimal, "cases/minimal.json");
+  EXPECT_EQ(c.name, "minimal");
+  EXPECT_EQ(c.geometry.body, "capsule");
+  EXPECT_DOUBLE_EQ(c.flow.mach, 4.0);
+  EXPECT_DOUBLE_EQ(c.geometry.center_of_gravity.z(), -0.035);
+  EXPECT_EQ(c.mesh.level, "medium");
+  EXPECT_DOUBLE_EQ(c.mesh.size_scale, 1.0);
+  EXPECT_EQ(c.output.dir, "reports/runs/minimal");
+  // Every schema key is in the echo, with the value in use.
+  for (const auto& k : ft::io::case_schema()) {
+    const nlohmann::ordered_json* node = &c.resolved;
+    std::string path = k.path, part;
+    size_t pos;
+    while ((pos = path.find('.')) != std::string::npos) {
+      node = &node->at(path.substr(0, pos));
+      path = path.substr(pos + 1);
+    }
+    EXPECT_TRUE(node->contains(path)) << k.path << " missing from the echo";
+  }
+  EXPECT_EQ(c.resolved["flow"]["reference_velocity"], "freestream");
+  EXPECT_EQ(c.resolved["mesh"]["size_scale"], 1.0);
+}
+
+TEST(CaseFile, NamedLevelsSetTheSizeScale) {
+  const Case coarse = parse_case(R"({"mesh": {"level": "coarse"}, "flow": {"reference_velocity": "sound"}})", "a.json");
+  const Case fine = parse_case(R"({"mesh": {"level": "fine"}, "flow": {"reference_velocity": "sound"}})", "a.json");
+  EXPECT_NEAR(coarse.mesh.size_scale, std::cbrt(2.0), 1e-15);
+  EXPECT_NEAR(fine.mesh.size_scale, 1 / std::cbrt(2.0), 1e-15);
+  const Case custom = parse_case(R"({"mesh": {"level": "custom", "size_scale": 0.5}, "flow": {"reference_velocity": "sound"}})", "a.json");
+  EXPECT_DOUBLE_EQ(custom.mesh.size_scale, 0.5);
+  EXPECT_NE(error_of(R"({"mesh": {"level": "fine", "size_scale": 0.5}, "flow": {"reference_velocity": "sound"}})")
+                .find("only used with mesh.level \"custom\""), std::string::npos);
+}
+
+TEST(CaseFile, UnknownKeyIsNamedWithASuggestion) {
+  const std::string e = error_of(R"({"flow": {"mahc": 4, "reference_velocity": "freestream"}})");
+  EXPECT_NE(e.find("cases/x.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"flow.mahc\""), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean \"mach\""), std::string::npos) << e;
+  const std::string top = error_of(R"({"dynamic": {}, "flow": {"reference_velocity": "freestream"}})");
+  EXPECT_NE(top.find("did you mean \"dynamics\""), std::string::npos) << top;
+}
+
+TEST(CaseFile, WrongTypeIsNamed) {
+  const std::string e = error_of(R"({"flow": {"mach": "four", "reference_velocity": "freestream"}})");
+  EXPECT_NE(e.find("\"flow.mach\""), std::string::npos) << e;
+  EXPECT_NE(e.find("expected number"), std::string::npos) << e;
+  EXPECT_NE(error_of(R"({"flow": {"order": 1.5, "reference_velocity": "freestream"}})").find("expected integer"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"flow": 4})").find("expected an object"), std::string::npos);
+  EXPECT_NE(error_of(R"({"geometry": {"center_of_gravity": [1, 2]}, "flow": {"reference_velocity": "sound"}})")
+                .find("array of 3 numbers"), std::string::npos);
+}
+
+TEST(CaseFile, OutOfRangeIsNamed) {
+  const std::string e = error_of(R"({"flow": {"mach": -1, "reference_velocity": "freestream"}})");
+  EXPECT_NE(e.find("\"flow.mach\""), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+  EXPECT_NE(error_of(R"({"mesh": {"farfield_radius": 0.5}, "flow": {"reference_velocity": "sound"}})")
+                .find("\"mesh.farfield_radius\""), std::string::npos);
+  const std::string c = error_of(R"({"flow": {"flux": "vanleer", "reference_velocity": "freestream"}})");
+  EXPECT_NE(c.find("did you mean \"van_leer\""), std::string::npos) << c;
+}
+
+TEST(CaseFile, MissingRequiredKeyAndBadJsonAreErrors) {
+  const std::string e = error_of("{}");
+  EXPECT_NE(e.find("\"flow.reference_velocity\""), std::string::npos) << e;
+  EXPECT_NE(e.find("missing"), std::string::npos) << e;
+  const std::string j = error_of("{\"flow\": {\n  \"mach\": 4,,\n}}");
+  EXPECT_NE(j.find("cases/x.json: not valid JSON"), std::string::npos) << j;
+  EXPECT_NE(j.find("line 2"), std::string::npos) << j;
+  EXPECT_NE(error_of("[1, 2]").find("must hold a JSON object"), std::string::npos);
+  EXPECT_THROW(ft::io::load_case("/nonexistent/case.json"), CaseError);
+}
+
+TEST(CaseFile, RelativeMeshFileIsRelativeToTheCaseFile) {
+  const Case c = parse_case(R"({"mesh": {"file": "../meshes/m.msh"}, "flow": {"reference_velocity": "sound"}})",
+                            "cases/studies/a.json");
+  EXPECT_EQ(c.mesh.file, "cases/meshes/m.msh");
+}
+
+TEST(CaseFile, EveryShippedCaseFileLoads) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(FREETRIM_SOURCE_DIR "/cases")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(ft::io::load_case(entry.path().string())) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 5);
+}
+
+TEST(CaseFile, SuggestionsNeedAReasonableMatch) {
+  EXPECT_EQ(ft::io::closest_name("mahc", {"mach", "gamma"}), "mach");
+  EXPECT_EQ(ft::io::closest_name("zzzzzz", {"mach", "gamma"}), "");
+}
