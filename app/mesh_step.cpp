@@ -56,7 +56,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
                 << " D ...\n" << std::flush;
     raw = meshgen::mesh_fluid_domain(body, opt, &timings);
   }
-  const double mesh_seconds = seconds_since(t0);
+  const double mesh_seconds = seconds_since(t0);  // meshing, or reading the file
   MeshStep step{mesh::TetMesh::build(std::move(raw), source), {}};
   const mesh::TetMesh& m = step.mesh;
   const double build_seconds = seconds_since(t0) - mesh_seconds;
@@ -104,8 +104,10 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["fluid_volume_exact"] = exact_fluid_volume;
   s["reoriented_cells"] = m.reoriented_cells;
   s["mesh_memory_bytes"] = m.memory_bytes();
+  s["boundary_faces_off_mesher_surface"] = timings.boundary_faces_off_surface;
   s["mesher_refine_seconds"] = timings.refine_seconds;
   s["mesher_optimise_seconds"] = timings.optimise_seconds;
+  s[c.mesh.file.empty() ? "mesher_seconds" : "read_seconds"] = mesh_seconds;
   s["build_seconds"] = build_seconds;
   s["seconds"] = seconds_since(t0);
   s["peak_rss_mib"] = peak_rss_mib();

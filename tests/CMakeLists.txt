@@ -8,7 +8,8 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY})
+target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # Tests that mesh with CGAL (seconds each): the mesher's contract on real capsule meshes.
@@ -16,3 +17,5 @@ add_executable(mesher_tests test_mesher.cpp)
 target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})

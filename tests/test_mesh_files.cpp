@@ -1,1 +1,203 @@
+// Mesh files: native and .vtu round trips, Gmsh import, and clear errors (never a crash) for
+// corrupt, truncated or incomplete files.
 #include <gtest/gtest.h>
+#include <gmsh.h>
+#include <vtkCellType.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "io/mesh_files.hpp"
+#include "io/native_mesh.hpp"
+#include "mesh/box_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
+
+using namespace ft;
+using mesh::MeshError;
+
+namespace {
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("freetrim_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+mesh::RawMesh sample_mesh() {
+  mesh::BoxMeshSpec s;
+  s.nx = 5; s.ny = 4; s.nz = 3;
+  s.perturbation = 0.2;
+  s.tag = [](const mesh::Vec3& c) { return c.z() < 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
+  return mesh::TetMesh::build(mesh::box_mesh(s), "box").to_raw();
+}
+
+void expect_same(const mesh::RawMesh& a, const mesh::RawMesh& b) {
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_EQ(a.boundary_faces, b.boundary_faces);
+  EXPECT_EQ(a.boundary_tags, b.boundary_tags);
+}
+
+std::string error_reading(const std::string& path) {
+  try {
+    io::read_mesh_file(path);
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void truncate_file(const fs::path& p, double keep) {
+  fs::resize_file(p, uintmax_t(double(fs::file_size(p)) * keep));
+}
+
+// A Gmsh mesh of a box with a spherical hole, made with the Gmsh API; `body_name` names the
+// sphere's physical surface.
+void write_gmsh_box_with_sphere(const std::string& path, const std::string& body_name) {
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("box_with_sphere");
+  const int box = gmsh::model::occ::addBox(-2, -2, -2, 4, 4, 4);
+  const int ball = gmsh::model::occ::addSphere(0, 0, 0, 0.5);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> map;
+  gmsh::model::occ::cut({{3, box}}, {{3, ball}}, out, map);
+  gmsh::model::occ::synchronize();
+  gmsh::vectorpair surfaces;
+  gmsh::model::getBoundary(out, surfaces, false, false, false);
+  std::vector<int> sphere, outer;
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, std::abs(tag), x0, y0, z0, x1, y1, z1);
+    (std::max({x1 - x0, y1 - y0, z1 - z0}) < 1.5 ? sphere : outer).push_back(std::abs(tag));
+  }
+  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, sphere), body_name);
+  gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, outer), "farfield");
+  gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {out[0].second}), "fluid");
+  gmsh::option::setNumber("Mesh.MeshSizeMax", 0.6);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.05);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 16);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(path);
+  gmsh::finalize();
+}
+}  // namespace
+
+TEST(NativeMesh, RoundTripIsExact) {
+  const auto path = (temp_dir() / "box.ftm").string();
+  const mesh::RawMesh m = sample_mesh();
+  io::write_mesh_file(path, m);
+  expect_same(m, io::read_mesh_file(path));
+}
+
+TEST(NativeMesh, TruncatedOrCorruptFilesAreClearErrors) {
+  const fs::path path = temp_dir() / "bad.ftm";
+  io::write_native_mesh(path.string(), sample_mesh());
+  truncate_file(path, 0.6);
+  EXPECT_NE(error_reading(path.string()).find("truncated native mesh"), std::string::npos);
+  truncate_file(path, 0.0);
+  EXPECT_NE(error_reading(path.string()).find("truncated"), std::string::npos);
+  io::write_native_mesh(path.string(), sample_mesh());
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(200);
+    f.put('\x7f');
+  }
+  EXPECT_NE(error_reading(path.string()).find("checksum mismatch"), std::string::npos);
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "this is not a mesh at all, just some text that is long enough";
+  }
+  EXPECT_NE(error_reading(path.string()).find("bad magic"), std::string::npos);
+  EXPECT_NE(error_reading("/nonexistent/x.ftm").find("no such mesh file"), std::string::npos);
+}
+
+TEST(VtuMesh, RoundTripIsExact) {
+  const auto path = (temp_dir() / "box.vtu").string();
+  const mesh::RawMesh m = sample_mesh();
+  io::write_mesh_file(path, m);
+  expect_same(m, io::read_mesh_file(path));
+}
+
+TEST(VtuMesh, TruncatedFileIsAClearError) {
+  const fs::path path = temp_dir() / "cut.vtu";
+  io::write_vtu_mesh(path.string(), sample_mesh());
+  truncate_file(path, 0.5);
+  const std::string e = error_reading(path.string());
+  EXPECT_NE(e.find("cut.vtu"), std::string::npos) << e;
+  EXPECT_FALSE(e.empty());
+}
+
+TEST(VtuMesh, ForeignFileWithoutTagsSaysWhatIsMissing) {
+  const fs::path path = temp_dir() / "foreign.vtu";
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> pts;
+  for (const auto& p : {mesh::Vec3(0, 0, 0), mesh::Vec3(1, 0, 0), mesh::Vec3(0, 1, 0), mesh::Vec3(0, 0, 1)})
+    pts->InsertNextPoint(p.data());
+  grid->SetPoints(pts);
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  grid->InsertNextCell(VTK_TETRA, 4, ids);
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetFileName(path.c_str());
+  w->SetInputData(grid);
+  w->Write();
+  const std::string e = error_reading(path.string());
+  EXPECT_NE(e.find("boundary_tag"), std::string::npos) << e;
+}
+
+TEST(GmshMesh, ImportsPhysicalSurfacesAsBoundaryTags) {
+  const auto path = (temp_dir() / "box_sphere.msh").string();
+  write_gmsh_box_with_sphere(path, "body");
+  const mesh::TetMesh m = mesh::TetMesh::build(io::read_mesh_file(path), path);
+  EXPECT_GT(m.n_cells(), 1000);
+  EXPECT_GT(m.count_boundary_faces(mesh::kBody), 50);
+  EXPECT_GT(m.count_boundary_faces(mesh::kFarField), 50);
+  // The cells fill exactly the region between the tagged surfaces (divergence theorem on the
+  // boundary faces, which point out of the fluid), and the box's flat faces enclose 64.
+  const double volume = std::accumulate(m.volume.begin(), m.volume.end(), 0.0);
+  double enclosed[3] = {0, 0, 0};
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
+    enclosed[m.boundary_tag[f - m.n_interior_faces]] += m.face_centroid[f].dot(m.face_area[f]) / 3.0;
+  EXPECT_NEAR(enclosed[mesh::kFarField], 64.0, 1e-12);
+  EXPECT_NEAR(volume, enclosed[mesh::kFarField] + enclosed[mesh::kBody], 1e-11);
+  const double hole = -enclosed[mesh::kBody];
+  EXPECT_GT(hole, 0.8 * 4.0 / 3.0 * M_PI * 0.125);  // a faceted sphere of radius 0.5
+  EXPECT_LT(hole, 4.0 / 3.0 * M_PI * 0.125);
+}
+
+TEST(GmshMesh, MissingPhysicalGroupIsNamed) {
+  const auto path = (temp_dir() / "no_body.msh").string();
+  write_gmsh_box_with_sphere(path, "wall");
+  const std::string e = error_reading(path);
+  EXPECT_NE(e.find("\"body\""), std::string::npos) << e;
+  EXPECT_NE(e.find("'wall'"), std::string::npos) << e;
+}
+
+TEST(GmshMesh, CorruptOrTruncatedFilesAreClearErrors) {
+  const fs::path path = temp_dir() / "cut.msh";
+  write_gmsh_box_with_sphere(path.string(), "body");
+  truncate_file(path, 0.5);
+  const std::string e = error_reading(path.string());
+  EXPECT_NE(e.find("cut.msh"), std::string::npos) << e;
+  {
+    std::ofstream f(path);
+    f << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\ngarbage\n";
+  }
+  EXPECT_NE(error_reading(path.string()).find("cut.msh"), std::string::npos);
+}
+
+TEST(MeshFiles, UnknownExtensionIsNamed) {
+  const fs::path path = temp_dir() / "mesh.stl";
+  std::ofstream(path) << "solid x\n";
+  EXPECT_NE(error_reading(path.string()).find("unknown mesh format '.stl'"), std::string::npos);
+}

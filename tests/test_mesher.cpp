@@ -1,1 +1,124 @@
+// The CGAL mesher's contract on the reference capsule: counts near the note's mesh, quality,
+// body fit, tags and orientation, volume, level ratios, and bit-for-bit determinism.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "case_geometry.hpp"
+#include "io/case_file.hpp"
+#include "mesh/quality.hpp"
+
+using namespace ft;
+
+namespace {
+io::Case capsule_case(const std::string& level) {
+  return io::parse_case(R"({"mesh": {"level": ")" + level +
+                            R"("}, "flow": {"reference_velocity": "freestream"}})",
+                        "capsule_" + level + ".json");
+}
+
+struct Meshed {
+  mesh::RawMesh raw;
+  mesh::TetMesh mesh;
+};
+
+// Each level is meshed once for all tests.
+const Meshed& meshed(const std::string& level) {
+  static std::map<std::string, Meshed> cache;
+  auto it = cache.find(level);
+  if (it == cache.end()) {
+    const io::Case c = capsule_case(level);
+    mesh::RawMesh raw = meshgen::mesh_fluid_domain(meshgen::body_from_case(c),
+                                                   meshgen::mesher_options_from_case(c));
+    mesh::TetMesh m = mesh::TetMesh::build(raw, level);
+    it = cache.emplace(level, Meshed{std::move(raw), std::move(m)}).first;
+  }
+  return it->second;
+}
+}  // namespace
+
+TEST(Mesher, IsDeterministicBitForBit) {
+  const io::Case c = capsule_case("coarse");
+  const mesh::RawMesh again = meshgen::mesh_fluid_domain(meshgen::body_from_case(c),
+                                                         meshgen::mesher_options_from_case(c));
+  const mesh::RawMesh& first = meshed("coarse").raw;
+  ASSERT_EQ(first.nodes.size(), again.nodes.size());
+  EXPECT_EQ(first.nodes, again.nodes);
+  EXPECT_EQ(first.tets, again.tets);
+  EXPECT_EQ(first.boundary_faces, again.boundary_faces);
+  EXPECT_EQ(first.boundary_tags, again.boundary_tags);
+}
+
+TEST(Mesher, MediumIsCloseToTheNotesMesh) {
+  const mesh::TetMesh& m = meshed("medium").mesh;
+  EXPECT_NEAR(m.n_nodes() / 19970.0, 1.0, 0.15) << m.n_nodes() << " nodes";
+  EXPECT_NEAR(m.n_cells() / 104868.0, 1.0, 0.15) << m.n_cells() << " cells";
+}
+
+TEST(Mesher, MediumQualityAndBodyFit) {
+  const io::Case c = capsule_case("medium");
+  const auto body = meshgen::body_from_case(c);
+  const mesh::TetMesh& m = meshed("medium").mesh;
+  const mesh::QualitySummary q = mesh::mesh_quality(m);
+  EXPECT_GE(q.min_dihedral_deg, 12.0);
+  EXPECT_LE(q.max_dihedral_deg, 170.0);
+  EXPECT_GT(q.min_radius_ratio, 0.05);
+  EXPECT_GT(q.min_volume, 0.0);
+  EXPECT_EQ(m.reoriented_cells, 0);
+  const meshgen::BodyFit fit = meshgen::body_fit(m, body);
+  EXPECT_LE(fit.max_vertex_error, 1e-3);
+  EXPECT_NEAR(fit.surface_area / body.surface_area(), 1.0, 5e-3);
+  EXPECT_NEAR(fit.enclosed_volume / body.volume(), 1.0, 5e-3);
+}
+
+TEST(Mesher, MediumVolumeAndClosedCells) {
+  const io::Case c = capsule_case("medium");
+  const auto body = meshgen::body_from_case(c);
+  const mesh::TetMesh& m = meshed("medium").mesh;
+  const double R = c.mesh.farfield_radius;
+  const double exact = 4.0 / 3.0 * M_PI * R * R * R - body.volume();
+  const double total = std::accumulate(m.volume.begin(), m.volume.end(), 0.0);
+  EXPECT_NEAR(total / exact, 1.0, 5e-3) << "mesh " << total << ", analytic " << exact;
+  double worst = 0;
+  for (mesh::Index cell = 0; cell < m.n_cells(); ++cell) {
+    mesh::Vec3 sum = mesh::Vec3::Zero();
+    double scale = 0;
+    for (mesh::Index f : m.cell_faces[cell]) {
+      sum += (m.face_owner[f] == cell ? 1.0 : -1.0) * m.face_area[f];
+      scale = std::max(scale, m.face_area[f].norm());
+    }
+    worst = std::max(worst, sum.norm() / scale);
+  }
+  EXPECT_LT(worst, 1e-13);
+}
+
+TEST(Mesher, BoundaryIsTaggedAndPointsOutOfTheFluid) {
+  const io::Case c = capsule_case("coarse");
+  const auto body = meshgen::body_from_case(c);
+  const mesh::TetMesh& m = meshed("coarse").mesh;
+  const mesh::Vec3 centre = c.geometry.center_of_gravity;
+  ASSERT_GT(m.count_boundary_faces(mesh::kBody), 1000);
+  ASSERT_GT(m.count_boundary_faces(mesh::kFarField), 500);
+  EXPECT_EQ(m.count_boundary_faces(mesh::kBody) + m.count_boundary_faces(mesh::kFarField),
+            m.n_boundary_faces());
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    const mesh::Vec3& x = m.face_centroid[f];
+    if (m.boundary_tag[f - m.n_interior_faces] == mesh::kBody) {
+      ASSERT_LT(std::abs(body.signed_distance(x)), 0.01) << "body face " << f;
+      ASSERT_LT(m.face_area[f].dot(body.outward_normal(x)), 0.0) << "body face " << f;
+    } else {
+      ASSERT_NEAR((x - centre).norm(), c.mesh.farfield_radius, 0.05) << "far-field face " << f;
+      ASSERT_GT(m.face_area[f].dot(x - centre), 0.0) << "far-field face " << f;
+    }
+  }
+}
+
+TEST(Mesher, EachLevelAboutDoublesTheCells) {
+  const double coarse = meshed("coarse").mesh.n_cells();
+  const double medium = meshed("medium").mesh.n_cells();
+  const double fine = meshed("fine").mesh.n_cells();
+  EXPECT_NEAR(medium / coarse, 2.0, 0.4) << coarse << " -> " << medium;
+  EXPECT_NEAR(fine / medium, 2.0, 0.4) << medium << " -> " << fine;
+}

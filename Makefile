@@ -1,0 +1,50 @@
+# freetrim: a thin driver over CMake.
+#   make run     install what is missing, build, mesh the reference capsule and run the main job
+#   make test    build and run the test suite (ctest)
+#   make verify  the verification studies (now: mesh levels), written under reports/verify/
+#   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests
+BUILD      ?= build
+BUILD_TYPE ?= Release
+NATIVE     ?= OFF
+SANITIZE   ?= OFF
+JOBS       ?= 2
+CASE       ?= cases/note_case3.json
+
+# Debian 12 packages the project needs (shared/notes/platform.md).
+DEPS = cmake g++ make pkg-config libvtk9-dev libosmesa6-dev libcgal-dev libeigen3-dev \
+       nlohmann-json3-dev libcli11-dev libgmsh-dev libgtest-dev
+
+.PHONY: all deps configure build test run verify debug clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(DEPS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:" $$missing; \
+	  sudo=$$([ "$$(id -u)" = 0 ] || echo sudo); \
+	  $$sudo apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -qq $$missing; \
+	fi
+
+configure: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DFREETRIM_NATIVE=$(NATIVE) \
+	  -DFREETRIM_SANITIZE=$(SANITIZE)
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+run: build
+	$(BUILD)/bin/freetrim run $(CASE)
+
+verify: build
+	verify/mesh_levels.sh $(BUILD)/bin/freetrim reports/verify/mesh_levels
+
+debug:
+	$(MAKE) test BUILD=build-debug BUILD_TYPE=Debug SANITIZE=ON
+
+clean:
+	rm -rf $(BUILD) build-debug
