@@ -11,7 +11,7 @@ JOBS       ?= 2
 CASE       ?= cases/note_case3.json
 
 # Debian 12 packages the project needs (shared/notes/platform.md).
-DEPS = cmake g++ make pkg-config libvtk9-dev libosmesa6-dev libcgal-dev libeigen3-dev \
+DEPS = cmake g++ make pkg-config python3 time libvtk9-dev libosmesa6-dev libcgal-dev libeigen3-dev \
        nlohmann-json3-dev libcli11-dev libgmsh-dev libgtest-dev
 
 .PHONY: all deps configure build test run verify debug clean

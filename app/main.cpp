@@ -1,6 +1,7 @@
 // freetrim: the command-line program. One subcommand per job; each has --help.
 #include <CLI/CLI.hpp>
 
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -51,10 +52,18 @@ int cmd_run(const CaseArgs& a) {
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound"
                                                      : "free-stream speed")
             << "\n";
-  auto step = ft::app::run_mesh_step(c, out_dir(a, c), true);
-  step.summary["status"] = "meshed; the flow solver is not implemented yet";
-  std::cout << "freetrim run: stopped after meshing: the flow solver is not implemented yet.\n";
-  if (a.json) std::cout << step.summary.dump() << "\n";
+  const std::string dir = out_dir(a, c);
+  const auto step = ft::app::run_mesh_step(c, dir, true);
+  nlohmann::ordered_json summary;
+  summary["case"] = c.source;
+  summary["status"] = "incomplete";
+  summary["reason"] = "stopped after meshing: the flow solver is not implemented yet";
+  summary["reference_velocity"] = c.flow.reference_velocity;
+  summary["mesh"] = step.summary;
+  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+  std::cout << "freetrim run: stopped after meshing: the flow solver is not implemented yet.\n"
+            << "  wrote " << dir << "/summary.json\n";
+  if (a.json) std::cout << summary.dump() << "\n";
   return 0;
 }
 

@@ -36,7 +36,8 @@ using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_ta
 using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
 using Criteria = CGAL::Mesh_criteria_3<Tr>;
 using Polyline = std::vector<Point>;
-constexpr double kSeedSpacing = 3.0;  // body seeds, in wall sizes
+constexpr double kSeedSpacing = 3.0;      // body seeds, in wall sizes
+constexpr double kFeatureSampling = 16.0; // polyline points per mesh size along a feature
 
 // Points on the body surface about `spacing` apart (rings along the profile), away from the
 // protected feature circles (their protecting balls must stay empty).
@@ -124,11 +125,13 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
       domain_function, K::Sphere_3(Point(c.x(), c.y(), c.z()), 1.1 * 1.1 * R * R),
       params::relative_error_bound = 1e-9, params::p_rng = &domain_rng);
 
+  // The protecting vertices lie on the polylines' chords, not on the circles: sample them far
+  // finer than the mesh (sagitta (h/16)^2 / 8r), or the body vertices there miss the surface.
   std::vector<Polyline> features;
   const double h_wall = opt.sizing.at_distance(0.0);
   for (const auto& f : body.features())
-    features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall));
-  features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R)));
+    features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall / kFeatureSampling));
+  features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R) / kFeatureSampling));
   domain.add_features(features.begin(), features.end());
 
   const EdgeSizeField size{&body, &opt.sizing};
