@@ -2,7 +2,8 @@
 #   make run     install what is missing, build, mesh the reference capsule and run the main job
 #   make test    build and run the test suite (ctest)
 #   make verify  the verification studies (now: mesh levels), written under reports/verify/
-#   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests
+#   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
+#                mesher's (CGAL in Debug takes minutes for one capsule mesh)
 BUILD      ?= build
 BUILD_TYPE ?= Release
 NATIVE     ?= OFF
@@ -35,7 +36,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) $(if $(TEST_EXCLUDE),-E '$(TEST_EXCLUDE)')
 
 run: build
 	$(BUILD)/bin/freetrim run $(CASE)
@@ -44,7 +45,8 @@ verify: build
 	verify/mesh_levels.sh $(BUILD)/bin/freetrim reports/verify/mesh_levels
 
 debug:
-	$(MAKE) test BUILD=build-debug BUILD_TYPE=Debug SANITIZE=ON
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \
+	  BUILD_TYPE=Debug SANITIZE=ON TEST_EXCLUDE='^Mesher|^cli$$' 
 
 clean:
 	rm -rf $(BUILD) build-debug

@@ -4,6 +4,8 @@ add_executable(unit_tests
   test_case_file.cpp
   test_tet_mesh.cpp
   test_mesh_files.cpp
+  test_flux.cpp
+  test_residual.cpp
 )
 target_link_libraries(unit_tests PRIVATE ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")

@@ -1,0 +1,61 @@
+#pragma once
+// Perfect gas and the conserved variables of the note's eq. (3):
+// Q = (rho, rho u, rho v, rho w, rho E), E the total energy per unit mass,
+// p = (gamma - 1) (rho E - rho |u|^2 / 2).
+//
+// Nondimensionalisation (shared/reference/capsule.md): rho_inf = 1, D = 1, and the reference
+// velocity U_ref is the free-stream speed (p_inf = 1 / (gamma M^2), |V_inf| = 1) or the
+// free-stream speed of sound (p_inf = 1 / gamma, |V_inf| = M).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace ft::flow {
+
+using Vec3 = Eigen::Vector3d;
+using State = std::array<double, 5>;  // conserved variables of one cell
+
+struct Primitive {
+  double rho;
+  Vec3 u;
+  double p;
+};
+
+struct Gas {
+  double gamma = 1.4;
+
+  double pressure(const State& q) const {
+    const double ke = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+    return (gamma - 1.0) * (q[4] - ke);
+  }
+  Primitive primitive(const State& q) const {
+    return {q[0], Vec3(q[1], q[2], q[3]) / q[0], pressure(q)};
+  }
+  State conserved(const Primitive& w) const {
+    return {w.rho, w.rho * w.u.x(), w.rho * w.u.y(), w.rho * w.u.z(),
+            w.p / (gamma - 1.0) + 0.5 * w.rho * w.u.squaredNorm()};
+  }
+  double sound_speed(double rho, double p) const { return std::sqrt(gamma * p / rho); }
+};
+
+// The free stream at angle of attack alpha (body axes, capsule.md): V = |V| (cos a, 0, sin a).
+struct FreeStream {
+  double mach, alpha_deg;
+  std::string reference_velocity;  // "freestream" or "sound"
+  Gas gas;
+
+  double speed() const { return reference_velocity == "sound" ? mach : 1.0; }
+  double pressure() const {
+    return reference_velocity == "sound" ? 1.0 / gas.gamma : 1.0 / (gas.gamma * mach * mach);
+  }
+  Vec3 velocity() const {
+    const double a = alpha_deg * M_PI / 180.0;
+    return speed() * Vec3(std::cos(a), 0.0, std::sin(a));
+  }
+  Primitive primitive() const { return {1.0, velocity(), pressure()}; }
+  State state() const { return gas.conserved(primitive()); }
+  double dynamic_pressure() const { return 0.5 * speed() * speed(); }
+};
+
+}  // namespace ft::flow

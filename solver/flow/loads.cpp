@@ -1,0 +1,28 @@
+#include "loads.hpp"
+
+#include <cmath>
+
+namespace ft::flow {
+
+Loads body_loads(const mesh::TetMesh& m, const std::vector<double>& face_pressure,
+                 const FreeStream& fs, const Vec3& cg) {
+  Loads l;
+  const double p_inf = fs.pressure();
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    const mesh::Index b = f - m.n_interior_faces;
+    if (m.boundary_tag[b] != mesh::kBody) continue;
+    const Vec3 df = (face_pressure[b] - p_inf) * m.face_area[f];
+    l.force += df;
+    l.moment += (m.face_centroid[f] - cg).cross(df);
+  }
+  const double qs = fs.dynamic_pressure() * kReferenceArea;
+  const double a = fs.alpha_deg * M_PI / 180.0;
+  l.ca = l.force.x() / qs;
+  l.cn = l.force.z() / qs;
+  l.cm = l.moment.y() / qs;  // D = 1
+  l.cd = l.ca * std::cos(a) + l.cn * std::sin(a);
+  l.cl = l.cn * std::cos(a) - l.ca * std::sin(a);
+  return l;
+}
+
+}  // namespace ft::flow

@@ -1,0 +1,63 @@
+#pragma once
+// The finite-volume residual of the note's eq. (6): for every cell, the sum over its four faces
+// of the split ALE flux (eq. 7) times the face area, R_i = sum_k F_k . S_k.
+//
+// The face loop writes one flux per face into an array; a second loop gathers each cell's four
+// face fluxes (with the sign of the face's orientation). No two threads write the same place, and
+// the sum per cell is always taken in the same order, so results do not depend on the thread
+// count (bit for bit).
+//
+// Boundary faces (by tag):
+//   slip wall   pressure only, in moving-wall form: F = p_w (0, n, a_t), p_w the cell's pressure;
+//   far field   characteristic by the splitting itself: F+(Q_i) + F-(Q_inf);
+//   exact       the same with a given exterior state (verification, Dirichlet data).
+#include <functional>
+#include <vector>
+
+#include "flux.hpp"
+#include "gas.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace ft::flow {
+
+enum class BoundaryKind { SlipWall, FarField, Exact };
+
+struct FlowConfig {
+  Gas gas;
+  FluxScheme scheme = FluxScheme::VanLeer;
+  FreeStream free_stream{4.0, 0.0, "freestream", Gas{}};
+  // Kind of each boundary tag (index = tag): body is a slip wall, far field is far field.
+  std::array<BoundaryKind, 3> boundary{BoundaryKind::FarField, BoundaryKind::SlipWall,
+                                       BoundaryKind::FarField};
+  // Exterior state for BoundaryKind::Exact, from the face centroid.
+  std::function<State(const Vec3&)> exact;
+};
+
+class Residual {
+ public:
+  Residual(const mesh::TetMesh& mesh, FlowConfig config);
+
+  // r[i] = sum of F . S over cell i's faces. face_speed: a_t of each face (empty: fixed mesh).
+  void evaluate(const std::vector<State>& q, const std::vector<double>& face_speed,
+                std::vector<State>& r);
+  // Sum over cell i's faces of (|Ubar| + c) |S|: the convective spectral radius, for the time
+  // step dt_i = CFL V_i / lambda_i.
+  void spectral_radius(const std::vector<State>& q, const std::vector<double>& face_speed,
+                       std::vector<double>& lambda) const;
+
+  // Pressure on each boundary face (index f - n_interior_faces), as the wall flux sees it.
+  void boundary_pressure(const std::vector<State>& q, std::vector<double>& p) const;
+
+  const FlowConfig& config() const { return config_; }
+  const mesh::TetMesh& mesh() const { return mesh_; }
+
+ private:
+  State boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const;
+
+  const mesh::TetMesh& mesh_;
+  FlowConfig config_;
+  State q_inf_;
+  std::vector<State> face_flux_;  // F . S of each face, out of its owner
+};
+
+}  // namespace ft::flow

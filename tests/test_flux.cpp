@@ -1,0 +1,111 @@
+// Flux-vector splitting in ALE form (note eq. 3-5, 7): hand-checkable properties.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "flow/flux.hpp"
+
+using namespace ft::flow;
+
+namespace {
+const Gas kGas{1.4};
+
+State sum(const State& a, const State& b) {
+  State s;
+  for (int k = 0; k < 5; ++k) s[k] = a[k] + b[k];
+  return s;
+}
+
+void expect_near(const State& a, const State& b, double tol, const std::string& what) {
+  for (int k = 0; k < 5; ++k)
+    EXPECT_NEAR(a[k], b[k], tol * (1.0 + std::abs(b[k]))) << what << ", component " << k;
+}
+
+// Random states from nearly still to Mach 6, random unit normals and face speeds.
+struct Sample {
+  State q;
+  Vec3 n;
+  double a_t;
+};
+std::vector<Sample> samples(int count) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1, 1), pos(0.05, 2.0);
+  std::vector<Sample> s;
+  for (int i = 0; i < count; ++i) {
+    const double rho = pos(rng), p = pos(rng);
+    const double c = std::sqrt(1.4 * p / rho);
+    const Vec3 vel = 6.0 * c * Vec3(u(rng), u(rng), u(rng)) / std::sqrt(3.0);
+    const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+    s.push_back({kGas.conserved({rho, vel, p}), n, i % 3 == 0 ? 0.0 : 2.0 * c * u(rng)});
+  }
+  return s;
+}
+}  // namespace
+
+TEST(Flux, SplitFluxesSumToTheFullAleFlux) {
+  for (const auto& s : samples(500)) {
+    const State full = ale_flux(kGas, s.q, s.n, s.a_t);
+    expect_near(sum(van_leer_plus(kGas, s.q, s.n, s.a_t), van_leer_minus(kGas, s.q, s.n, s.a_t)),
+                full, 1e-13, "van Leer");
+    expect_near(sum(steger_warming_plus(kGas, s.q, s.n, s.a_t),
+                    steger_warming_minus(kGas, s.q, s.n, s.a_t)),
+                full, 1e-13, "Steger-Warming");
+  }
+}
+
+TEST(Flux, InterfaceFluxIsConsistentForEqualStates) {
+  for (const auto& s : samples(200))
+    for (auto scheme : {FluxScheme::VanLeer, FluxScheme::StegerWarming})
+      expect_near(split_flux(scheme, kGas, s.q, s.q, s.n, s.a_t), ale_flux(kGas, s.q, s.n, s.a_t),
+                  1e-13, "consistency");
+}
+
+TEST(Flux, SupersonicRelativeFlowIsFullyUpwind) {
+  const Vec3 n(0, 0, 1);
+  const State q = kGas.conserved({1.0, Vec3(0.3, 0.0, 2.0), 0.5});  // c = 0.837, w = 2
+  for (double a_t : {0.0, 0.2}) {  // relative Mach (2 - a_t) / c > 1
+    expect_near(van_leer_plus(kGas, q, n, a_t), ale_flux(kGas, q, n, a_t), 1e-15, "F+ = F");
+    expect_near(van_leer_minus(kGas, q, n, a_t), {0, 0, 0, 0, 0}, 1e-15, "F- = 0");
+    expect_near(steger_warming_minus(kGas, q, n, a_t), {0, 0, 0, 0, 0}, 1e-15, "SW F- = 0");
+  }
+  // A face moving faster than the flow turns the upwind direction round.
+  const double a_t = 2.0 + 1.0;  // relative Mach -1 / c < -1
+  expect_near(van_leer_plus(kGas, q, n, a_t), {0, 0, 0, 0, 0}, 1e-15, "moving face, F+ = 0");
+}
+
+TEST(Flux, WallFluxCarriesPressureOnly) {
+  // No flow through the face relative to its motion: the ALE flux is p (0, n, a_t).
+  const Vec3 n = Vec3(1, 2, 2) / 3.0;
+  const double a_t = 0.4;
+  const Vec3 tangential = Vec3(2, -1, 0) / std::sqrt(5.0);
+  const State q = kGas.conserved({0.8, a_t * n + 1.5 * tangential, 0.6});
+  const State f = ale_flux(kGas, q, n, a_t);
+  expect_near(f, {0, 0.6 * n.x(), 0.6 * n.y(), 0.6 * n.z(), 0.6 * a_t}, 1e-15, "wall flux");
+}
+
+TEST(Flux, VanLeerIsContinuousAtSonicPoints) {
+  const Vec3 n(1, 0, 0);
+  const double p = 1.0 / 1.4, c = 1.0;  // rho = 1
+  for (double m : {-1.0, 1.0}) {
+    const State lo = kGas.conserved({1.0, Vec3((m - 1e-9) * c, 0.2, 0), p});
+    const State hi = kGas.conserved({1.0, Vec3((m + 1e-9) * c, 0.2, 0), p});
+    expect_near(van_leer_plus(kGas, lo, n, 0), van_leer_plus(kGas, hi, n, 0), 1e-8, "F+ at sonic");
+    expect_near(van_leer_minus(kGas, lo, n, 0), van_leer_minus(kGas, hi, n, 0), 1e-8, "F- at sonic");
+  }
+  // At rest: the mass flux splits into +-rho c / 4 and the pressure into halves.
+  const State still = kGas.conserved({1.0, Vec3::Zero(), p});
+  EXPECT_NEAR(van_leer_plus(kGas, still, n, 0)[0], 0.25, 1e-15);
+  EXPECT_NEAR(van_leer_plus(kGas, still, n, 0)[1], 0.5 * p, 1e-15);
+}
+
+TEST(Flux, AleFormIsTheFixedFormInTheFacesFrame) {
+  // Galilean check: moving the face with speed a_t along n, with the flow also shifted by a_t n,
+  // gives the fixed-face mass flux of the unshifted flow (the splittings depend only on Ubar).
+  const Vec3 n = Vec3(0, 1, 1).normalized();
+  const State q0 = kGas.conserved({1.2, Vec3(0.4, 0.1, -0.3), 0.9});
+  const double a_t = 0.7;
+  const auto w0 = kGas.primitive(q0);
+  const State q1 = kGas.conserved({w0.rho, w0.u + a_t * n, w0.p});
+  EXPECT_NEAR(van_leer_plus(kGas, q1, n, a_t)[0], van_leer_plus(kGas, q0, n, 0)[0], 1e-14);
+  EXPECT_NEAR(steger_warming_plus(kGas, q1, n, a_t)[0], steger_warming_plus(kGas, q0, n, 0)[0], 1e-14);
+}

@@ -1,0 +1,98 @@
+// The residual on fixed meshes: a uniform state on a closed mesh has zero residual, and a free
+// stream at any angle stays uniform to round-off (the wall replaced by far-field conditions).
+#include <gtest/gtest.h>
+
+#include "flow/loads.hpp"
+#include "flow/residual.hpp"
+#include "mesh/box_mesh.hpp"
+#include "time/runge_kutta.hpp"
+
+using namespace ft;
+
+namespace {
+mesh::TetMesh perturbed_box() {
+  mesh::BoxMeshSpec s;
+  s.nx = s.ny = s.nz = 6;
+  s.perturbation = 0.3;
+  s.tag = [](const mesh::Vec3& c) { return c.x() < 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
+  return mesh::TetMesh::build(mesh::box_mesh(s), "box");
+}
+
+flow::FlowConfig far_field_everywhere(flow::FluxScheme scheme, double alpha) {
+  flow::FlowConfig c;
+  c.scheme = scheme;
+  c.free_stream = {4.0, alpha, "freestream", c.gas};
+  c.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
+  return c;
+}
+
+double max_rel_deviation(const std::vector<flow::State>& q, const flow::State& ref) {
+  double worst = 0;
+  for (const auto& s : q)
+    for (int k = 0; k < 5; ++k)
+      worst = std::max(worst, std::abs(s[k] - ref[k]) / std::max(1.0, std::abs(ref[k])));
+  return worst;
+}
+}  // namespace
+
+TEST(Residual, UniformStateHasZeroResidual) {
+  const mesh::TetMesh m = perturbed_box();
+  for (auto scheme : {flow::FluxScheme::VanLeer, flow::FluxScheme::StegerWarming}) {
+    flow::Residual res(m, far_field_everywhere(scheme, 17.0));
+    std::vector<flow::State> q(size_t(m.n_cells()), res.config().free_stream.state()), r(q.size());
+    res.evaluate(q, {}, r);
+    double worst = 0;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c)
+      for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(r[c][k]) / m.face_area[m.cell_faces[c][0]].norm());
+    EXPECT_LT(worst, 1e-14);
+  }
+}
+
+TEST(Residual, FreeStreamStaysUniformOverManySteps) {
+  const mesh::TetMesh m = perturbed_box();
+  for (double alpha : {0.0, 23.0, -140.0}) {
+    flow::Residual res(m, far_field_everywhere(flow::FluxScheme::VanLeer, alpha));
+    const flow::State ref = res.config().free_stream.state();
+    std::vector<flow::State> q(size_t(m.n_cells()), ref);
+    timestep::RungeKutta4 rk(res);
+    std::vector<double> lambda(q.size()), dt(q.size());
+    for (long it = 0; it < 200; ++it) {
+      timestep::time_steps(res, q, 0.8, true, lambda, dt);
+      rk.step(q, dt, it);
+    }
+    EXPECT_LT(max_rel_deviation(q, ref), 1e-13) << "alpha " << alpha;
+  }
+}
+
+TEST(Residual, ResultsDoNotDependOnTheThreadCount) {
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
+  cfg.boundary[mesh::kBody] = flow::BoundaryKind::SlipWall;
+  flow::Residual res(m, cfg);
+  std::vector<flow::State> q(size_t(m.n_cells()), cfg.free_stream.state()), r1(q.size()), r2(q.size());
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) q[c][0] *= 1.0 + 0.1 * std::sin(double(c));
+  omp_set_num_threads(1);
+  res.evaluate(q, {}, r1);
+  omp_set_num_threads(2);
+  res.evaluate(q, {}, r2);
+  EXPECT_EQ(r1, r2);
+}
+
+TEST(Residual, WallOfAStillGasFeelsOnlyItsPressure) {
+  // A gas at rest against a slip wall: the wall faces carry p S and nothing else, so the loads
+  // are the pressure integral: with p = p_inf they vanish.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::StegerWarming, 0.0);
+  cfg.boundary[mesh::kBody] = flow::BoundaryKind::SlipWall;
+  flow::Residual res(m, cfg);
+  const flow::State still = cfg.gas.conserved({1.0, flow::Vec3::Zero(), 2.0});
+  std::vector<flow::State> q(size_t(m.n_cells()), still);
+  std::vector<double> p;
+  res.boundary_pressure(q, p);
+  for (double v : p) EXPECT_DOUBLE_EQ(v, 2.0);
+  flow::FreeStream at_rest = cfg.free_stream;
+  const flow::Loads l = flow::body_loads(m, p, at_rest, {0.5, 0.5, 0.5});
+  // The body patch is the face x = 0 of the unit box: force (p - p_inf) * (-1, 0, 0) * 1.
+  EXPECT_NEAR(l.force.x(), -(2.0 - at_rest.pressure()), 1e-13);
+  EXPECT_NEAR(l.force.y(), 0.0, 1e-13);
+}
