@@ -9,6 +9,7 @@
 #include "io/case_schema.hpp"
 #include "mesh/raw_mesh.hpp"
 #include "mesh_step.hpp"
+#include "run_case.hpp"
 
 namespace {
 
@@ -47,24 +48,16 @@ int cmd_mesh(const CaseArgs& a) {
 int cmd_run(const CaseArgs& a) {
   const ft::io::Case c = load(a);
   std::cout << "case " << c.source << ": " << c.geometry.body << " at Mach " << c.flow.mach
-            << ", alpha " << c.flow.alpha_deg << " deg, dynamics " << c.dynamics.mode
-            << ", time made nondimensional with the "
+            << ", alpha " << c.flow.alpha_deg << " deg, " << c.flow.flux << " order " << c.flow.order
+            << ", dynamics " << c.dynamics.mode << "; time made nondimensional with the "
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound"
                                                      : "free-stream speed")
             << "\n";
   const std::string dir = out_dir(a, c);
-  const auto step = ft::app::run_mesh_step(c, dir, true);
-  nlohmann::ordered_json summary;
-  summary["case"] = c.source;
-  summary["status"] = "incomplete";
-  summary["reason"] = "stopped after meshing: the flow solver is not implemented yet";
-  summary["reference_velocity"] = c.flow.reference_velocity;
-  summary["mesh"] = step.summary;
-  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
-  std::cout << "freetrim run: stopped after meshing: the flow solver is not implemented yet.\n"
-            << "  wrote " << dir << "/summary.json\n";
+  auto step = ft::app::run_mesh_step(c, dir, true);
+  const nlohmann::ordered_json summary = ft::app::run_case(c, step.mesh, dir, step.summary);
   if (a.json) std::cout << summary.dump() << "\n";
-  return 0;
+  return summary["status"] == "failed" ? 3 : 0;  // incomplete runs say why in summary.json
 }
 
 int cmd_schema(bool json) {

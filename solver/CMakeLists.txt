@@ -9,8 +9,10 @@ add_library(ft_core
   io/native_mesh.cpp
   flow/flux.cpp
   flow/residual.cpp
+  flow/reconstruction.cpp
   flow/loads.cpp
   time/runge_kutta.cpp
+  run/steady.cpp
 )
 target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -8,7 +8,7 @@ fails=0; passes=0
 check() {  # check NAME COMMAND... : the command must succeed
   local name="$1"; shift
   if "$@" >"$work/out" 2>"$work/err"; then passes=$((passes + 1)); else
-    fails=$((fails + 1)); echo "FAIL: $name"; tail -5 "$work/out" "$work/err"; fi
+    fails=$((fails + 1)); echo "FAIL: $name"; tail -n 5 "$work/out" "$work/err"; fi
 }
 expect_error() {  # expect_error NAME EXIT_CODE PATTERN COMMAND...
   local name="$1" code="$2" pattern="$3"; shift 3
@@ -48,8 +48,21 @@ for f in mesh.vtu mesh.ftm; do
   if [ "$cells_i" = "$(tr -d ' \n' <"$work/a/mesh_summary.json" | grep -o '"cells":[0-9]*')" ]; then passes=$((passes + 1)); else
     fails=$((fails + 1)); echo "FAIL: import $f changed the cell count ($cells_i)"; fi
 done
-check "run stops after meshing and says so" "$exe" run "$case" --out "$work/run"
-grep -q "not implemented yet" "$work/out" && passes=$((passes + 1)) || { fails=$((fails + 1)); echo "FAIL: run did not say the solver is missing"; }
+printf '{ "flow": { "reference_velocity": "freestream" }, "mesh": { "file": "%s" }, "dynamics": { "mode": "free" } }\n' \
+  "$work/a/mesh.ftm" >"$work/free.json"
+check "free run stops after meshing and says so" "$exe" run "$work/free.json" --out "$work/run"
+grep -q "free motion (moving mesh, pitch dynamics) is not implemented yet" "$work/out" && passes=$((passes + 1)) ||
+  { fails=$((fails + 1)); echo "FAIL: run did not say the free motion is missing"; }
+check "its summary says incomplete" grep -q '"status": "incomplete"' "$work/run/summary.json"
+
+# A short first-order steady run on the coarse capsule: it runs, writes its history and loads.
+cat >"$work/steady.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 150, "history_every": 10 } }
+JSON
+check "steady first-order run" "$exe" run "$work/steady.json" --out "$work/steady" --json
+check "history written" test "$(wc -l <"$work/steady/history.csv")" -ge 15
+check "loads in the summary" grep -q '"cm":' "$work/steady/summary.json"
 
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

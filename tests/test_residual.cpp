@@ -51,7 +51,10 @@ TEST(Residual, UniformStateHasZeroResidual) {
 TEST(Residual, FreeStreamStaysUniformOverManySteps) {
   const mesh::TetMesh m = perturbed_box();
   for (double alpha : {0.0, 23.0, -140.0}) {
-    flow::Residual res(m, far_field_everywhere(flow::FluxScheme::VanLeer, alpha));
+    flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, alpha);
+    cfg.order = alpha == 0.0 ? 1 : 2;
+    cfg.limiter = alpha != 23.0;
+    flow::Residual res(m, cfg);
     const flow::State ref = res.config().free_stream.state();
     std::vector<flow::State> q(size_t(m.n_cells()), ref);
     timestep::RungeKutta4 rk(res);
@@ -68,9 +71,12 @@ TEST(Residual, ResultsDoNotDependOnTheThreadCount) {
   const mesh::TetMesh m = perturbed_box();
   flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
   cfg.boundary[mesh::kBody] = flow::BoundaryKind::SlipWall;
+  cfg.order = 2;
   flow::Residual res(m, cfg);
   std::vector<flow::State> q(size_t(m.n_cells()), cfg.free_stream.state()), r1(q.size()), r2(q.size());
   for (mesh::Index c = 0; c < m.n_cells(); ++c) q[c][0] *= 1.0 + 0.1 * std::sin(double(c));
+  res.evaluate(q, {}, r1);
+  EXPECT_GT(res.fallback_faces(), -1);
   omp_set_num_threads(1);
   res.evaluate(q, {}, r1);
   omp_set_num_threads(2);
@@ -95,4 +101,19 @@ TEST(Residual, WallOfAStillGasFeelsOnlyItsPressure) {
   // The body patch is the face x = 0 of the unit box: force (p - p_inf) * (-1, 0, 0) * 1.
   EXPECT_NEAR(l.force.x(), -(2.0 - at_rest.pressure()), 1e-13);
   EXPECT_NEAR(l.force.y(), 0.0, 1e-13);
+}
+
+TEST(Residual, SecondOrderOfAUniformStateIsTheFirstOrderResidual) {
+  // A uniform state has zero reconstruction increments (eq. 9), so both orders agree.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig c1 = far_field_everywhere(flow::FluxScheme::StegerWarming, 5.0), c2 = c1;
+  c2.order = 2;
+  c2.limiter = false;
+  flow::Residual r1(m, c1), r2(m, c2);
+  std::vector<flow::State> q(size_t(m.n_cells()), c1.free_stream.state()), a(q.size()), b(q.size());
+  r1.evaluate(q, {}, a);
+  r2.evaluate(q, {}, b);
+  for (mesh::Index c = 0; c < m.n_cells(); ++c)
+    for (int k = 0; k < 5; ++k) ASSERT_NEAR(a[c][k], b[c][k], 1e-14);
+  EXPECT_EQ(r2.fallback_faces(), 0);
 }

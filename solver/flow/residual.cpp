@@ -2,11 +2,103 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace ft::flow {
+
+namespace {
+int32_t wall_tag(const FlowConfig& c) {
+  for (int32_t t = 0; t < int32_t(c.boundary.size()); ++t)
+    if (c.boundary[t] == BoundaryKind::SlipWall) return t;
+  return -1;
+}
+}  // namespace
 
 Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
     : mesh_(mesh), config_(std::move(config)), q_inf_(config_.free_stream.state()),
-      face_flux_(size_t(mesh.n_faces())) {}
+      face_flux_(size_t(mesh.n_faces())), owner_local_(size_t(mesh.n_faces())),
+      neighbour_local_(size_t(mesh.n_faces()), -1), nodal_(mesh, wall_tag(config_)) {
+  for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      const mesh::Index f = mesh.cell_faces[c][k];
+      (mesh.face_owner[f] == c ? owner_local_ : neighbour_local_)[f] = int8_t(k);
+    }
+  set_order(config_.order);
+}
+
+void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells) {
+  first_order_cell_.resize(size_t(mesh_.n_cells()), 0);
+  for (mesh::Index c : cells) first_order_cell_[c] = 1;
+  any_first_order_cell_ = !cells.empty() || any_first_order_cell_;
+}
+
+void Residual::clear_first_order_cells() {
+  if (!any_first_order_cell_) return;
+  std::fill(first_order_cell_.begin(), first_order_cell_.end(), 0);
+  any_first_order_cell_ = false;
+}
+
+void Residual::set_order(int order) {
+  config_.order = order;
+  if (order == 2) {
+    cell_w_.resize(size_t(mesh_.n_cells()));
+    node_w_.resize(size_t(mesh_.n_nodes()));
+  }
+}
+
+void Residual::prepare(const std::vector<State>& q) {
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) cell_w_[c] = to_primitive(config_.gas, q[c]);
+  nodal_.evaluate(cell_w_, node_w_);
+}
+
+PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other) const {
+  const auto& t = mesh_.cell_nodes[c];
+  const PrimitiveArray& wc = cell_w_[c];
+  const PrimitiveArray& w4 = node_w_[t[k]];
+  const PrimitiveArray& w1 = node_w_[t[(k + 1) & 3]];
+  const PrimitiveArray& w2 = node_w_[t[(k + 2) & 3]];
+  const PrimitiveArray& w3 = node_w_[t[(k + 3) & 3]];
+  PrimitiveArray out;
+  for (int v = 0; v < 5; ++v) {
+    const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
+    out[v] = wc[v] + (config_.limiter ? minmod(delta, w_other[v] - wc[v]) : delta);
+  }
+  return out;
+}
+
+PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
+  const auto& fn = mesh_.face_nodes[f];
+  PrimitiveArray out;
+  for (int v = 0; v < 5; ++v) out[v] = (node_w_[fn[0]][v] + node_w_[fn[1]][v] + node_w_[fn[2]][v]) / 3.0;
+  return out;
+}
+
+bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const {
+  const mesh::Index o = mesh_.face_owner[f], nb = mesh_.face_neighbour[f];
+  if (config_.order == 1 ||
+      (any_first_order_cell_ && (first_order_cell_[o] || (nb >= 0 && first_order_cell_[nb])))) {
+    ql = q[o];
+    if (nb >= 0) qr = q[nb];
+    return config_.order == 1;
+  }
+  const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
+  const PrimitiveArray wl = face_value(o, owner_local_[f], other);
+  bool ok = wl[0] > 0.0 && wl[4] > 0.0;
+  PrimitiveArray wr{};
+  if (nb >= 0) {
+    wr = face_value(nb, neighbour_local_[f], cell_w_[o]);
+    ok = ok && wr[0] > 0.0 && wr[4] > 0.0;
+  }
+  if (!ok) {  // keep the face states physical: first order here
+    ql = q[o];
+    if (nb >= 0) qr = q[nb];
+    return false;
+  }
+  ql = to_conserved(config_.gas, wl);
+  if (nb >= 0) qr = to_conserved(config_.gas, wr);
+  return true;
+}
 
 State Residual::boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const {
   const int32_t tag = mesh_.boundary_tag[f - mesh_.n_interior_faces];
@@ -28,15 +120,18 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
   const mesh::TetMesh& m = mesh_;
   const mesh::Index nf = m.n_faces(), ni = m.n_interior_faces, nc = m.n_cells();
   const bool moving = !face_speed.empty();
+  if (config_.order == 2) prepare(q);
+  long fallbacks = 0;
 #pragma omp parallel
   {
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) reduction(+ : fallbacks)
     for (mesh::Index f = 0; f < nf; ++f) {
       const double area = m.face_area[f].norm();
       const Vec3 n = m.face_area[f] / area;
       const double a_t = moving ? face_speed[f] : 0.0;
-      const State& ql = q[m.face_owner[f]];
-      const State flux = f < ni ? split_flux(config_.scheme, config_.gas, ql, q[m.face_neighbour[f]], n, a_t)
+      State ql, qr;
+      if (!face_states(f, q, ql, qr)) ++fallbacks;
+      const State flux = f < ni ? split_flux(config_.scheme, config_.gas, ql, qr, n, a_t)
                                 : boundary_flux(f, ql, n, a_t);
       for (int k = 0; k < 5; ++k) face_flux_[f][k] = flux[k] * area;
     }
@@ -50,12 +145,18 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
       r[c] = sum;
     }
   }
+  fallbacks_ = fallbacks;
 }
 
-void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double>& p) const {
+void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double>& p) {
   const mesh::Index ni = mesh_.n_interior_faces;
   p.resize(size_t(mesh_.n_boundary_faces()));
-  for (mesh::Index f = ni; f < mesh_.n_faces(); ++f) p[f - ni] = config_.gas.pressure(q[mesh_.face_owner[f]]);
+  if (config_.order == 2) prepare(q);
+  for (mesh::Index f = ni; f < mesh_.n_faces(); ++f) {
+    State ql, unused;
+    face_states(f, q, ql, unused);
+    p[f - ni] = config_.gas.pressure(ql);
+  }
 }
 
 void Residual::spectral_radius(const std::vector<State>& q, const std::vector<double>& face_speed,

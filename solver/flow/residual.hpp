@@ -16,6 +16,7 @@
 
 #include "flux.hpp"
 #include "gas.hpp"
+#include "reconstruction.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace ft::flow {
@@ -29,6 +30,8 @@ struct FlowConfig {
   // Kind of each boundary tag (index = tag): body is a slip wall, far field is far field.
   std::array<BoundaryKind, 3> boundary{BoundaryKind::FarField, BoundaryKind::SlipWall,
                                        BoundaryKind::FarField};
+  int order = 1;         // 1: cell values on faces; 2: reconstruction of eqs. (8)-(9)
+  bool limiter = true;   // eqs. (10)-(12) (minmod)
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
 };
@@ -46,18 +49,40 @@ class Residual {
                        std::vector<double>& lambda) const;
 
   // Pressure on each boundary face (index f - n_interior_faces), as the wall flux sees it.
-  void boundary_pressure(const std::vector<State>& q, std::vector<double>& p) const;
+  void boundary_pressure(const std::vector<State>& q, std::vector<double>& p);
+  // Faces where the last evaluate() fell back to first order (non-positive reconstruction).
+  long fallback_faces() const { return fallbacks_; }
+  // Cells whose faces are all evaluated at first order (the a-posteriori fallback of the time
+  // stepper: a cell whose second-order update left the admissible set). clear: none.
+  void set_first_order_cells(const std::vector<mesh::Index>& cells);
+  void clear_first_order_cells();
+
+  // Switch the spatial order (a steady run starts at first order).
+  void set_order(int order);
 
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }
 
  private:
   State boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const;
+  // Order 2: cell and nodal primitive values of q.
+  void prepare(const std::vector<State>& q);
+  // Reconstructed primitive state of cell c on its local face k, limited against w_other.
+  PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other) const;
+  PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
+  // The owner-side (and neighbour-side) face states; false if reconstruction fell back.
+  bool face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const;
 
   const mesh::TetMesh& mesh_;
   FlowConfig config_;
   State q_inf_;
   std::vector<State> face_flux_;  // F . S of each face, out of its owner
+  std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
+  NodalAverage nodal_;
+  std::vector<PrimitiveArray> cell_w_, node_w_;
+  std::vector<char> first_order_cell_;
+  bool any_first_order_cell_ = false;
+  long fallbacks_ = 0;
 };
 
 }  // namespace ft::flow

@@ -171,6 +171,13 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.order = f["order"];
   c.flow.limiter = f["limiter"];
   c.flow.cfl = f["cfl"];
+  const J& st = r["steady"];
+  c.steady.max_iterations = st["max_iterations"];
+  c.steady.residual_orders = st["residual_orders"];
+  c.steady.cm_window = st["cm_window"];
+  c.steady.cm_tolerance = st["cm_tolerance"];
+  c.steady.history_every = st["history_every"];
+  c.steady.first_order_iterations = st["first_order_iterations"];
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];
   c.dynamics.inertia = d["inertia"];

@@ -37,6 +37,14 @@ struct Case {
     int order;
     double cfl;
   } flow;
+  struct Steady {
+    long max_iterations;
+    double residual_orders;
+    long cm_window;
+    double cm_tolerance;
+    long history_every;
+    long first_order_iterations;
+  } steady;
   struct Dynamics {
     std::string mode;
     double inertia, damping;

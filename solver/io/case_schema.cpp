@@ -123,6 +123,16 @@ std::vector<SchemaKey> build() {
       choice("flow.limiter", "minmod", {"minmod", "none"}, "Limiter of eq. 10-12"),
       num("flow.cfl", 0.8, 0, 10, "CFL number", kExclusive),
 
+      integer("steady.max_iterations", 20000, 1, 100000000, "Most iterations of a steady run"),
+      num("steady.residual_orders", 5.0, 0, 16,
+          "A steady run stops when the density residual has fallen this many orders"),
+      integer("steady.cm_window", 500, 1, 1000000,
+              "... or when Cm has stayed within steady.cm_tolerance over this many iterations"),
+      num("steady.cm_tolerance", 1e-5, 0, 1, "Band of Cm over steady.cm_window", kExclusive),
+      integer("steady.first_order_iterations", 300, 0, 100000000,
+              "A second-order steady run starts with this many first-order iterations"),
+      integer("steady.history_every", 10, 1, 1000000, "Iterations between history rows"),
+
       choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed"},
              "Body motion: fixed, free pitch oscillation, or prescribed pitching"),
       num("dynamics.inertia", 0.1, 0, 1e6, "Pitch inertia I_z [rho D^5]", kExclusive),

@@ -12,44 +12,72 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
       r_(size_t(residual.mesh().n_cells())),
       r0_(size_t(residual.mesh().n_cells())) {}
 
-void RungeKutta4::check(const std::vector<flow::State>& q, long iteration, int stage) const {
+namespace {
+constexpr int kFallbackPasses = 3;
+constexpr int kHalvings = 12;
+}
+
+std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
   const auto& m = residual_.mesh();
   const auto& gas = residual_.config().gas;
-  mesh::Index bad = -1;
-#pragma omp parallel for reduction(max : bad) schedule(static)
+  std::vector<mesh::Index> bad;
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
     const double p = gas.pressure(q[c]);
-    if (!(q[c][0] > 0.0) || !(p > 0.0) || !std::isfinite(q[c][4])) bad = std::max(bad, c);
+    if (!(q[c][0] > 0.0) || !(p > 0.0) || !std::isfinite(q[c][4])) bad.push_back(c);
   }
-  if (bad < 0) return;
+  return bad;
+}
+
+void RungeKutta4::fail(const std::vector<flow::State>& q, mesh::Index bad, long iteration, int stage) const {
+  const auto& m = residual_.mesh();
   const auto& x = m.cell_centroid[bad];
   std::ostringstream s;
   s << "non-physical state in cell " << bad << " at (" << x.x() << ", " << x.y() << ", " << x.z()
     << "), iteration " << iteration << ", stage " << stage + 1 << ": density " << q[bad][0]
-    << ", pressure " << gas.pressure(q[bad]);
+    << ", pressure " << residual_.config().gas.pressure(q[bad]);
   throw NonPhysicalState(s.str(), bad);
 }
 
-void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& dt, long iteration) {
+void RungeKutta4::update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha) {
   const auto& m = residual_.mesh();
-  const mesh::Index nc = m.n_cells();
-  q0_ = q;
-  for (int k = 0; k < 4; ++k) {
-    residual_.evaluate(q, {}, r_);
-    if (k == 0) r0_ = r_;
-    const double alpha = kStageCoefficients[k];
+  residual_.evaluate(q_in_, {}, r_);
 #pragma omp parallel for schedule(static)
-    for (mesh::Index c = 0; c < nc; ++c) {
-      const double s = alpha * dt[c] / m.volume[c];
-      for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    const double s = alpha * dt[c] / m.volume[c];
+    for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
+  }
+}
+
+void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& dt_in, long iteration,
+                       bool local_steps) {
+  dt_ = dt_in;
+  const std::vector<double>& dt = dt_;
+  q0_ = q;
+  fallback_cells_ = 0;
+  residual_.clear_first_order_cells();
+  for (int k = 0; k < 4; ++k) {
+    q_in_ = q;
+    update(q, dt, kStageCoefficients[k]);
+    if (k == 0) r0_ = r_;
+    std::vector<mesh::Index> bad = bad_cells(q);
+    for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
+      fallback_cells_ += long(bad.size());
+      residual_.set_first_order_cells(bad);
+      update(q, dt, kStageCoefficients[k]);
+      bad = bad_cells(q);
     }
-    try {
-      check(q, iteration, k);
-    } catch (...) {
-      q = q0_;
-      throw;
+    for (int halving = 0; local_steps && !bad.empty() && halving < kHalvings; ++halving) {
+      for (mesh::Index c : bad) dt_[c] *= 0.5;
+      update(q, dt, kStageCoefficients[k]);
+      bad = bad_cells(q);
+    }
+    if (!bad.empty()) {
+      const std::vector<flow::State> failed = q;
+      q = q0_;  // the last good level
+      fail(failed, bad.front(), iteration, k);
     }
   }
+  residual_.clear_first_order_cells();
 }
 
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,

@@ -1,0 +1,56 @@
+#include "reconstruction.hpp"
+
+namespace ft::flow {
+
+NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag)
+    : mesh_(m), weight_(m.node_cells.size()) {
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+    double sum = 0;
+    for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) {
+      weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
+      sum += weight_[k];
+    }
+    for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) weight_[k] /= sum;
+  }
+  // Wall nodes and their normals (area-weighted mean of the wall faces around them).
+  std::vector<Vec3> normal(size_t(m.n_nodes()), Vec3::Zero());
+  std::vector<char> on_wall(size_t(m.n_nodes()), 0);
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    if (m.boundary_tag[f - m.n_interior_faces] != wall_tag) continue;
+    for (mesh::Index n : m.face_nodes[f]) {
+      normal[n] += m.face_area[f];
+      on_wall[n] = 1;
+    }
+  }
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n)
+    if (on_wall[n]) {
+      wall_node_.push_back(n);
+      wall_normal_.push_back(normal[n].normalized());
+    }
+}
+
+void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell,
+                            std::vector<PrimitiveArray>& node) const {
+  const mesh::TetMesh& m = mesh_;
+#pragma omp parallel for schedule(static)
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+    PrimitiveArray s{0, 0, 0, 0, 0};
+    for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) {
+      const PrimitiveArray& w = cell[m.node_cells[k]];
+      for (int v = 0; v < 5; ++v) s[v] += weight_[k] * w[v];
+    }
+    node[n] = s;
+  }
+  // Slip wall (fixed mesh): no velocity through the wall at its nodes.
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < wall_node_.size(); ++i) {
+    PrimitiveArray& w = node[wall_node_[i]];
+    const Vec3& nw = wall_normal_[i];
+    const double un = w[1] * nw.x() + w[2] * nw.y() + w[3] * nw.z();
+    w[1] -= un * nw.x();
+    w[2] -= un * nw.y();
+    w[3] -= un * nw.z();
+  }
+}
+
+}  // namespace ft::flow

@@ -1,0 +1,54 @@
+#pragma once
+// Second-order reconstruction of the note's eqs. (8)-(12), after Frink (AIAA J. 30(1), 1992).
+//
+// Nodal values: the primitive variables (rho, u, v, w, p) at each node are the inverse-distance
+// weighted average of the cells around it, w_c = 1 / |x_c - x_node| (normalised). The weights are
+// positive, so nodal values stay within the range of the surrounding cells (a pseudo-Laplacian
+// weighting is linearity preserving but can have negative weights, which near the near-vacuum
+// behind the shoulder gives negative nodal pressures). On slip-wall nodes the velocity is made
+// tangent to the wall (its normal part, relative to the wall's velocity, removed), consistently
+// with the wall condition.
+//
+// Face values (eq. 9): for cell i and its face k with nodes p1, p2, p3 (opposite node p4),
+//   Delta = ((W_p1 + W_p2 + W_p3) / 3 - W_p4) / 4,
+// which is grad W . (x_face - x_cell) for W linear in the tet. The limiter (eqs. 10-12) is
+//   W_L = W_i + Psi(Delta, W_j - W_i),  Psi(x, y) = (sign x + sign y) / 2 min(|x|, |y|)  (minmod),
+// W_j the neighbour across the face (at boundary faces: the mean of the face's nodal values).
+// Primitive variables are reconstructed, and a face whose reconstructed density or pressure is
+// not positive falls back to first order (counted).
+#include <vector>
+
+#include "gas.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace ft::flow {
+
+using PrimitiveArray = std::array<double, 5>;  // rho, u, v, w, p
+
+inline PrimitiveArray to_primitive(const Gas& gas, const State& q) {
+  const double rho = q[0];
+  return {rho, q[1] / rho, q[2] / rho, q[3] / rho, gas.pressure(q)};
+}
+inline State to_conserved(const Gas& gas, const PrimitiveArray& w) {
+  return {w[0], w[0] * w[1], w[0] * w[2], w[0] * w[3],
+          w[4] / (gas.gamma - 1.0) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3])};
+}
+inline double minmod(double x, double y) {
+  return 0.5 * ((x > 0) - (x < 0) + (y > 0) - (y < 0)) * std::min(std::abs(x), std::abs(y));
+}
+
+class NodalAverage {
+ public:
+  // wall_tag: boundary tag whose nodes get a tangent velocity (-1: none).
+  NodalAverage(const mesh::TetMesh& m, int32_t wall_tag);
+  // Nodal primitive values from the cells' ones.
+  void evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node) const;
+
+ private:
+  const mesh::TetMesh& mesh_;
+  std::vector<double> weight_;        // aligned with mesh.node_cells
+  std::vector<mesh::Index> wall_node_;
+  std::vector<Vec3> wall_normal_;     // unit, per wall node
+};
+
+}  // namespace ft::flow

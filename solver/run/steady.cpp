@@ -1,0 +1,77 @@
+#include "steady.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include "time/runge_kutta.hpp"
+
+namespace ft::run {
+
+flow::FlowConfig flow_config_from_case(const io::Case& c) {
+  flow::FlowConfig cfg;
+  cfg.gas = flow::Gas{c.flow.gamma};
+  cfg.scheme = flow::flux_scheme_from_name(c.flow.flux);
+  cfg.free_stream = {c.flow.mach, c.flow.alpha_deg, c.flow.reference_velocity, cfg.gas};
+  cfg.order = c.flow.order;
+  cfg.limiter = c.flow.limiter == "minmod";
+  return cfg;
+}
+
+namespace {
+double rms_density_residual(const mesh::TetMesh& m, const std::vector<flow::State>& r) {
+  double s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    const double v = r[c][0] / m.volume[c];
+    s += v * v;
+  }
+  return std::sqrt(s / m.n_cells());
+}
+}  // namespace
+
+SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c,
+                          const std::function<void(const HistoryRow&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const mesh::TetMesh& m = residual.mesh();
+  const auto& fs = residual.config().free_stream;
+  timestep::RungeKutta4 rk(residual);
+  std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
+  std::deque<double> cm_window;
+  SteadyResult out;
+  double r_first = 0;
+  const int order = residual.config().order;
+  if (order == 2 && c.steady.first_order_iterations > 0) residual.set_order(1);
+  for (long it = 0; it < c.steady.max_iterations; ++it) {
+    if (it == c.steady.first_order_iterations) residual.set_order(order);
+    timestep::time_steps(residual, q, c.flow.cfl, true, lambda, dt);
+    rk.step(q, dt, it, /*local_steps=*/true);
+    const double r = rms_density_residual(m, rk.first_stage_residual());
+    if (it == 0) r_first = r;
+    residual.boundary_pressure(q, p_wall);
+    out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
+    out.iterations = it + 1;
+    out.residual_drop_orders = r > 0 ? std::log10(r_first / r) : 16.0;
+    cm_window.push_back(out.loads.cm);
+    if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
+    const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm,
+                         residual.fallback_faces(), rk.fallback_cells()};
+    out.total_fallback_cells += rk.fallback_cells();
+    const bool second_order_now = residual.config().order == order;
+    const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
+    const auto [lo, hi] = std::minmax_element(cm_window.begin(), cm_window.end());
+    const bool last_by_cm = second_order_now && long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
+    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm) {
+      out.history.push_back(row);
+      if (progress) progress(row);
+    }
+    if (last_by_residual) { out.stopped_by = "residual"; break; }
+    if (last_by_cm) { out.stopped_by = "cm_band"; break; }
+  }
+  if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace ft::run
