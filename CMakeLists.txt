@@ -42,6 +42,7 @@ set(FREETRIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(solver)
 add_subdirectory(meshgen)
+add_subdirectory(verify)
 add_subdirectory(app)
 
 enable_testing()

@@ -10,6 +10,7 @@
 #include "mesh/raw_mesh.hpp"
 #include "mesh_step.hpp"
 #include "run_case.hpp"
+#include "verification.hpp"
 
 namespace {
 
@@ -60,6 +61,12 @@ int cmd_run(const CaseArgs& a) {
   return summary["status"] == "failed" ? 3 : 0;  // incomplete runs say why in summary.json
 }
 
+int cmd_verify(const std::string& name, const ft::verify::Options& opt, bool json) {
+  const nlohmann::ordered_json result = ft::verify::run(name, opt);
+  if (json) std::cout << result.dump() << "\n";
+  return result["passed"].get<bool>() ? 0 : 1;
+}
+
 int cmd_schema(bool json) {
   const auto& schema = ft::io::case_schema();
   if (json) {
@@ -97,11 +104,22 @@ int main(int argc, char** argv) {
   auto* schema = app.add_subcommand("schema", "List every case-file key with its type and default");
   schema->add_flag("--json", schema_json, "As JSON");
 
+  std::string verify_name;
+  ft::verify::Options verify_opt;
+  bool verify_json = false;
+  auto* verify = app.add_subcommand("verify", "Run one verification and print its comparison");
+  verify->add_option("name", verify_name, "Verification")->required()->check(CLI::IsMember(ft::verify::names()));
+  verify->add_option("--level", verify_opt.level, "Mesh level (default: the one the threshold refers to)")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
+  verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*mesh) return cmd_mesh(mesh_args);
     if (*run) return cmd_run(run_args);
     if (*schema) return cmd_schema(schema_json);
+    if (*verify) return cmd_verify(verify_name, verify_opt, verify_json);
   } catch (const ft::io::CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

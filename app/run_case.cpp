@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "io/vtu_fields.hpp"
 #include "run/steady.hpp"
 #include "time/runge_kutta.hpp"
 
@@ -12,11 +13,11 @@ namespace ft::app {
 namespace {
 void write_history(const std::string& path, const std::vector<run::HistoryRow>& rows, double alpha) {
   std::ofstream out(path);
-  out << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,fallback_faces,fallback_cells\n"
+  out << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,first_order_cells,fallback_cells\n"
       << std::setprecision(12);
   for (const auto& r : rows)
     out << r.iteration << ",0," << r.residual_rho << "," << r.ca << "," << r.cn << "," << r.cm << ","
-        << alpha << "," << r.fallback_faces << "," << r.fallback_cells << "\n";
+        << alpha << "," << r.first_order_cells << "," << r.fallback_cells << "\n";
 }
 }  // namespace
 
@@ -40,10 +41,14 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
           std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
                     << std::setprecision(3) << h.residual_rho << std::defaultfloat
                     << std::setprecision(6) << "  CA " << h.ca << "  CN " << h.cn << "  Cm " << h.cm
-                    << "  fallback faces " << h.fallback_faces << " cells " << h.fallback_cells
+                    << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells << ")"
                     << "\n" << std::flush;
       });
       write_history(dir + "/history.csv", r.history, c.flow.alpha_deg);
+      std::vector<double> p_wall;
+      residual.boundary_pressure(q, p_wall);
+      io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
+      io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
       s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
                      {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
                      {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},

@@ -23,6 +23,7 @@ add_library(ft_mesh_files
   io/vtu_mesh.cpp
   io/gmsh_mesh.cpp
   io/mesh_files.cpp
+  io/vtu_fields.cpp
 )
 target_include_directories(ft_mesh_files PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(ft_mesh_files PUBLIC ft_core PRIVATE ${VTK_LIBRARIES} ${GMSH_LIBRARY})

@@ -21,3 +21,7 @@ target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_
 gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
+
+# Small versions of the verification programs (the full ones run in `make verify`).
+add_test(NAME verify_freestream_fixed_coarse
+         COMMAND freetrim verify freestream-fixed --level coarse --steps 100)

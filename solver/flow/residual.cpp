@@ -26,16 +26,23 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
   set_order(config_.order);
 }
 
-void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells) {
+void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells, int steps) {
   first_order_cell_.resize(size_t(mesh_.n_cells()), 0);
-  for (mesh::Index c : cells) first_order_cell_[c] = 1;
+  for (mesh::Index c : cells) first_order_cell_[c] = std::max(first_order_cell_[c], int32_t(steps));
   any_first_order_cell_ = !cells.empty() || any_first_order_cell_;
 }
 
-void Residual::clear_first_order_cells() {
+void Residual::age_first_order_cells() {
   if (!any_first_order_cell_) return;
-  std::fill(first_order_cell_.begin(), first_order_cell_.end(), 0);
-  any_first_order_cell_ = false;
+  bool any = false;
+  for (auto& left : first_order_cell_)
+    if (left > 0) any |= --left > 0;
+  any_first_order_cell_ = any;
+}
+
+long Residual::first_order_cells() const {
+  if (!any_first_order_cell_) return 0;
+  return long(std::count_if(first_order_cell_.begin(), first_order_cell_.end(), [](int32_t l) { return l > 0; }));
 }
 
 void Residual::set_order(int order) {

@@ -53,9 +53,12 @@ class Residual {
   // Faces where the last evaluate() fell back to first order (non-positive reconstruction).
   long fallback_faces() const { return fallbacks_; }
   // Cells whose faces are all evaluated at first order (the a-posteriori fallback of the time
-  // stepper: a cell whose second-order update left the admissible set). clear: none.
-  void set_first_order_cells(const std::vector<mesh::Index>& cells);
-  void clear_first_order_cells();
+  // stepper: a cell whose second-order update left the admissible set), for the next `steps`
+  // calls of age_first_order_cells() (so that a cell does not flip between orders every step,
+  // which stalls a steady run).
+  void set_first_order_cells(const std::vector<mesh::Index>& cells, int steps);
+  void age_first_order_cells();
+  long first_order_cells() const;
 
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
@@ -80,7 +83,7 @@ class Residual {
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;
   std::vector<PrimitiveArray> cell_w_, node_w_;
-  std::vector<char> first_order_cell_;
+  std::vector<int32_t> first_order_cell_;  // steps left at first order
   bool any_first_order_cell_ = false;
   long fallbacks_ = 0;
 };

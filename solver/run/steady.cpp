@@ -56,7 +56,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     cm_window.push_back(out.loads.cm);
     if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm,
-                         residual.fallback_faces(), rk.fallback_cells()};
+                         residual.first_order_cells(), rk.fallback_cells()};
     out.total_fallback_cells += rk.fallback_cells();
     const bool second_order_now = residual.config().order == order;
     const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;

@@ -17,8 +17,8 @@ struct HistoryRow {
   long iteration;
   double residual_rho;  // RMS of R_rho / V
   double ca, cn, cm;
-  long fallback_faces;  // faces reconstructed at first order to stay physical (last stage)
-  long fallback_cells;  // cells whose update was redone at first order (whole step)
+  long first_order_cells;  // cells held at first order by the positivity fallback
+  long fallback_cells;     // cells newly fallen back in this step
 };
 
 struct SteadyResult {

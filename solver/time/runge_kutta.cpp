@@ -15,6 +15,7 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
 namespace {
 constexpr int kFallbackPasses = 3;
 constexpr int kHalvings = 12;
+constexpr int kFallbackSteps = 200;  // a fallen-back cell stays first order this many steps
 }
 
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
@@ -54,7 +55,6 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   const std::vector<double>& dt = dt_;
   q0_ = q;
   fallback_cells_ = 0;
-  residual_.clear_first_order_cells();
   for (int k = 0; k < 4; ++k) {
     q_in_ = q;
     update(q, dt, kStageCoefficients[k]);
@@ -62,7 +62,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     std::vector<mesh::Index> bad = bad_cells(q);
     for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
       fallback_cells_ += long(bad.size());
-      residual_.set_first_order_cells(bad);
+      residual_.set_first_order_cells(bad, kFallbackSteps);
       update(q, dt, kStageCoefficients[k]);
       bad = bad_cells(q);
     }
@@ -77,7 +77,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       fail(failed, bad.front(), iteration, k);
     }
   }
-  residual_.clear_first_order_cells();
+  residual_.age_first_order_cells();
 }
 
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,

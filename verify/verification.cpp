@@ -1,0 +1,16 @@
+#include "verification.hpp"
+
+#include <stdexcept>
+
+namespace ft::verify {
+
+std::vector<std::string> names() { return {"freestream-fixed"}; }
+
+nlohmann::ordered_json run(const std::string& name, const Options& opt) {
+  if (name == "freestream-fixed") return freestream_fixed(opt);
+  std::string known;
+  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace ft::verify

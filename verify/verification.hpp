@@ -1,0 +1,23 @@
+#pragma once
+// The verification programs, reachable as `freetrim verify NAME`. Each prints what it compares
+// and returns a JSON summary with at least "name", "passed" and its figures.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace ft::verify {
+
+struct Options {
+  std::string level;   // mesh level ("" = the verification's default)
+  long steps = 0;      // time steps / iterations (0 = the verification's default)
+  std::string out_dir = "reports/verify";
+};
+
+std::vector<std::string> names();
+// Throws std::invalid_argument for an unknown name.
+nlohmann::ordered_json run(const std::string& name, const Options& opt);
+
+// The verifications.
+nlohmann::ordered_json freestream_fixed(const Options& opt);
+
+}  // namespace ft::verify
