@@ -8,6 +8,7 @@
 #include "io/case_file.hpp"
 #include "io/case_schema.hpp"
 #include "mesh/raw_mesh.hpp"
+#include "bench.hpp"
 #include "mesh_step.hpp"
 #include "run_case.hpp"
 #include "verification.hpp"
@@ -114,12 +115,26 @@ int main(int argc, char** argv) {
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
+  std::string bench_level = "medium";
+  int bench_threads = 2, bench_repeats = 40;
+  bool bench_json = false;
+  auto* bench = app.add_subcommand("bench", "Measure the solver's speed (ns per cell per stage) and memory");
+  bench->add_option("--level", bench_level, "Capsule mesh level")->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  bench->add_option("--threads", bench_threads, "Measure on 1 .. N OpenMP threads")->check(CLI::Range(1, 64));
+  bench->add_option("--repeats", bench_repeats, "Residual evaluations timed per thread count")->check(CLI::Range(1, 100000));
+  bench->add_flag("--json", bench_json, "End stdout with one line of JSON: the figures");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*mesh) return cmd_mesh(mesh_args);
     if (*run) return cmd_run(run_args);
     if (*schema) return cmd_schema(schema_json);
     if (*verify) return cmd_verify(verify_name, verify_opt, verify_json);
+    if (*bench) {
+      const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);
+      if (bench_json) std::cout << result.dump() << "\n";
+      return 0;
+    }
   } catch (const ft::io::CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

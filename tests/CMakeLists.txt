@@ -25,3 +25,5 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:
 # Small versions of the verification programs (the full ones run in `make verify`).
 add_test(NAME verify_freestream_fixed_coarse
          COMMAND freetrim verify freestream-fixed --level coarse --steps 100)
+add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
+set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")

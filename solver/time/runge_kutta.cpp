@@ -21,12 +21,17 @@ constexpr int kFallbackSteps = 200;  // a fallen-back cell stays first order thi
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
   const auto& m = residual_.mesh();
   const auto& gas = residual_.config().gas;
-  std::vector<mesh::Index> bad;
-  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
-    const double p = gas.pressure(q[c]);
-    if (!(q[c][0] > 0.0) || !(p > 0.0) || !std::isfinite(q[c][4])) bad.push_back(c);
-  }
-  return bad;
+  auto bad = [&](mesh::Index c) {
+    return !(q[c][0] > 0.0) || !(gas.pressure(q[c]) > 0.0) || !std::isfinite(q[c][4]);
+  };
+  long count = 0;  // a parallel count first: almost always zero, and then nothing is allocated
+#pragma omp parallel for reduction(+ : count) schedule(static)
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) count += bad(c);
+  std::vector<mesh::Index> cells;
+  if (count == 0) return cells;
+  for (mesh::Index c = 0; c < m.n_cells(); ++c)
+    if (bad(c)) cells.push_back(c);
+  return cells;
 }
 
 void RungeKutta4::fail(const std::vector<flow::State>& q, mesh::Index bad, long iteration, int stage) const {
