@@ -27,3 +27,4 @@ add_test(NAME verify_freestream_fixed_coarse
          COMMAND freetrim verify freestream-fixed --level coarse --steps 100)
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
+add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)

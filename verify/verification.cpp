@@ -4,10 +4,11 @@
 
 namespace ft::verify {
 
-std::vector<std::string> names() { return {"freestream-fixed"}; }
+std::vector<std::string> names() { return {"mms", "freestream-fixed"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
+  if (name == "mms") return mms(opt);
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");

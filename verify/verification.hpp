@@ -19,5 +19,6 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt);
 
 // The verifications.
 nlohmann::ordered_json freestream_fixed(const Options& opt);
+nlohmann::ordered_json mms(const Options& opt);
 
 }  // namespace ft::verify

@@ -1,16 +1,36 @@
 #include "reconstruction.hpp"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
+
 namespace ft::flow {
 
-NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag)
+NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights)
     : mesh_(m), weight_(m.node_cells.size()) {
   for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
-    double sum = 0;
-    for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) {
-      weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
-      sum += weight_[k];
+    const mesh::Index k0 = m.node_cell_offset[n], k1 = m.node_cell_offset[n + 1];
+    if (weights == Weights::PseudoLaplacian) {
+      Vec3 r = Vec3::Zero();
+      Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+      for (mesh::Index k = k0; k < k1; ++k) {
+        const Vec3 d = m.cell_centroid[m.node_cells[k]] - m.x[n];
+        r += d;
+        inertia += d * d.transpose();
+      }
+      const Vec3 lambda = inertia.ldlt().solve(-r);
+      bool clipped = false;
+      for (mesh::Index k = k0; k < k1; ++k) {
+        const double w = 1.0 + lambda.dot(m.cell_centroid[m.node_cells[k]] - m.x[n]);
+        weight_[k] = std::clamp(w, 0.0, 2.0);
+        clipped |= weight_[k] != w;
+      }
+      clipped_nodes_ += clipped;
+    } else {
+      for (mesh::Index k = k0; k < k1; ++k) weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
     }
-    for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) weight_[k] /= sum;
+    double sum = 0;
+    for (mesh::Index k = k0; k < k1; ++k) sum += weight_[k];
+    for (mesh::Index k = k0; k < k1; ++k) weight_[k] /= sum;
   }
   // Wall nodes and their normals (area-weighted mean of the wall faces around them).
   std::vector<Vec3> normal(size_t(m.n_nodes()), Vec3::Zero());

@@ -1,13 +1,16 @@
 #pragma once
 // Second-order reconstruction of the note's eqs. (8)-(12), after Frink (AIAA J. 30(1), 1992).
 //
-// Nodal values: the primitive variables (rho, u, v, w, p) at each node are the inverse-distance
-// weighted average of the cells around it, w_c = 1 / |x_c - x_node| (normalised). The weights are
-// positive, so nodal values stay within the range of the surrounding cells (a pseudo-Laplacian
-// weighting is linearity preserving but can have negative weights, which near the near-vacuum
-// behind the shoulder gives negative nodal pressures). On slip-wall nodes the velocity is made
-// tangent to the wall (its normal part, relative to the wall's velocity, removed), consistently
-// with the wall condition.
+// Nodal values: the primitive variables (rho, u, v, w, p) at each node are a weighted average of
+// the cells around it, with one of
+//   pseudo-Laplacian (Holmes & Connell, AIAA 89-1932): w_c = 1 + lambda . (x_c - x_n), lambda
+//     from sum_c w_c (x_c - x_n) = 0 (a 3x3 solve per node), so that a linear field is averaged
+//     exactly (needed for second-order accuracy on irregular tets); clipped to [0, 2] as Frink
+//     (AIAA 94-0061) does, so that the average stays within the cells' range;
+//   inverse distance: w_c = 1 / |x_c - x_n|: positive, but not exact for linear fields (the
+//     scheme then loses accuracy on irregular meshes: the MMS order drops to ~1.4).
+// The weights are normalised. On slip-wall nodes the velocity is made tangent to the wall (its
+// normal part removed), consistently with the wall condition.
 //
 // Face values (eq. 9): for cell i and its face k with nodes p1, p2, p3 (opposite node p4),
 //   Delta = ((W_p1 + W_p2 + W_p3) / 3 - W_p4) / 4,
@@ -39,8 +42,11 @@ inline double minmod(double x, double y) {
 
 class NodalAverage {
  public:
+  enum class Weights { PseudoLaplacian, InverseDistance };
   // wall_tag: boundary tag whose nodes get a tangent velocity (-1: none).
-  NodalAverage(const mesh::TetMesh& m, int32_t wall_tag);
+  NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights = Weights::PseudoLaplacian);
+  // Nodes whose pseudo-Laplacian weights had to be clipped (not exact for linear fields there).
+  long clipped_nodes() const { return clipped_nodes_; }
   // Nodal primitive values from the cells' ones.
   void evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node) const;
 
@@ -49,6 +55,7 @@ class NodalAverage {
   std::vector<double> weight_;        // aligned with mesh.node_cells
   std::vector<mesh::Index> wall_node_;
   std::vector<Vec3> wall_normal_;     // unit, per wall node
+  long clipped_nodes_ = 0;
 };
 
 }  // namespace ft::flow

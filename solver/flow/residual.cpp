@@ -24,6 +24,23 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
       (mesh.face_owner[f] == c ? owner_local_ : neighbour_local_)[f] = int8_t(k);
     }
   set_order(config_.order);
+  // Nodes on exact-solution boundaries take the exact value (consistent with the condition).
+  std::vector<char> exact(size_t(mesh.n_nodes()), 0);
+  for (mesh::Index f = mesh.n_interior_faces; f < mesh.n_faces(); ++f)
+    if (config_.boundary[mesh.boundary_tag[f - mesh.n_interior_faces]] == BoundaryKind::Exact)
+      for (mesh::Index n : mesh.face_nodes[f]) exact[n] = 1;
+  for (mesh::Index n = 0; n < mesh.n_nodes(); ++n)
+    if (exact[n]) {
+      exact_nodes_.push_back(n);
+      exact_node_values_.push_back(to_primitive(config_.gas, config_.exact(mesh.x[n])));
+    }
+  if (config_.source) {
+    source_volume_.resize(size_t(mesh.n_cells()));
+    for (mesh::Index c = 0; c < mesh.n_cells(); ++c) {
+      source_volume_[c] = config_.source(mesh.cell_centroid[c]);
+      for (double& v : source_volume_[c]) v *= mesh.volume[c];
+    }
+  }
 }
 
 void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells, int steps) {
@@ -57,6 +74,7 @@ void Residual::prepare(const std::vector<State>& q) {
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) cell_w_[c] = to_primitive(config_.gas, q[c]);
   nodal_.evaluate(cell_w_, node_w_);
+  for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
 }
 
 PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other) const {
@@ -149,6 +167,8 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
         const double sign = m.face_owner[f] == c ? 1.0 : -1.0;
         for (int k = 0; k < 5; ++k) sum[k] += sign * face_flux_[f][k];
       }
+      if (!source_volume_.empty())
+        for (int k = 0; k < 5; ++k) sum[k] -= source_volume_[c][k];
       r[c] = sum;
     }
   }

@@ -34,6 +34,9 @@ struct FlowConfig {
   bool limiter = true;   // eqs. (10)-(12) (minmod)
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
+  // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
+  // (midpoint rule, second order).
+  std::function<State(const Vec3&)> source;
 };
 
 class Residual {
@@ -83,7 +86,10 @@ class Residual {
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;
   std::vector<PrimitiveArray> cell_w_, node_w_;
+  std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
+  std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
   std::vector<int32_t> first_order_cell_;  // steps left at first order
+  std::vector<State> source_volume_;       // S(x_i) V_i, if a source is given
   bool any_first_order_cell_ = false;
   long fallbacks_ = 0;
 };
