@@ -1,7 +1,8 @@
 # freetrim: a thin driver over CMake.
 #   make run     install what is missing, build, mesh the reference capsule and run the main job
 #   make test    build and run the test suite (ctest)
-#   make verify  the verification studies (now: mesh levels), written under reports/verify/
+#   make verify  the verification studies (mesh levels, MMS order of accuracy, free-stream
+#                preservation, benchmark), written under reports/verify/
 #   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
 #                mesher's (CGAL in Debug takes minutes for one capsule mesh)
 BUILD      ?= build
@@ -42,7 +43,11 @@ run: build
 	$(BUILD)/bin/freetrim run $(CASE)
 
 verify: build
+	mkdir -p reports/verify
 	verify/mesh_levels.sh $(BUILD)/bin/freetrim reports/verify/mesh_levels
+	$(BUILD)/bin/freetrim verify mms --json | tee reports/verify/mms.log
+	$(BUILD)/bin/freetrim verify freestream-fixed --json | tee reports/verify/freestream_fixed.log
+	$(BUILD)/bin/freetrim bench --json | tee reports/verify/bench.log
 
 debug:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \

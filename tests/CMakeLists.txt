@@ -6,8 +6,9 @@ add_executable(unit_tests
   test_mesh_files.cpp
   test_flux.cpp
   test_residual.cpp
+  test_taylor_maccoll.cpp
 )
-target_link_libraries(unit_tests PRIVATE ft_mesh_files ft_geometry ft_core GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_LIBRARIES})
