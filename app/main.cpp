@@ -11,6 +11,7 @@
 #include "bench.hpp"
 #include "mesh_step.hpp"
 #include "run_case.hpp"
+#include "sweep.hpp"
 #include "verification.hpp"
 
 namespace {
@@ -90,6 +91,7 @@ int cmd_schema(bool json) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::cout.setf(std::ios::unitbuf);  // progress lines appear as they are written, also in logs
   CLI::App app{"freetrim: trim angle of attack of a reentry capsule by free oscillation "
                "(ALE Euler on deforming tetrahedral meshes)"};
   app.require_subcommand(1);
@@ -115,6 +117,13 @@ int main(int argc, char** argv) {
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
+  CaseArgs sweep_args;
+  std::string sweep_alpha;
+  auto* sweep = app.add_subcommand("sweep", "Force-measuring method: steady Cm over a range of angles, "
+                                            "and the trim angle where Cm crosses zero");
+  add_case_args(sweep, sweep_args);
+  sweep->add_option("--alpha", sweep_alpha, "Angles A0:dA:A1 in degrees, e.g. 0:5:40")->required();
+
   std::string bench_level = "medium";
   int bench_threads = 2, bench_repeats = 40;
   bool bench_json = false;
@@ -130,6 +139,15 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(run_args);
     if (*schema) return cmd_schema(schema_json);
     if (*verify) return cmd_verify(verify_name, verify_opt, verify_json);
+    if (*sweep) {
+      const std::vector<double> alphas = ft::app::parse_alpha_range(sweep_alpha);
+      const ft::io::Case c = load(sweep_args);
+      const std::string dir = out_dir(sweep_args, c);
+      const auto step = ft::app::run_mesh_step(c, dir, true);
+      const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir);
+      if (sweep_args.json) std::cout << result.dump() << "\n";
+      return 0;
+    }
     if (*bench) {
       const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);
       if (bench_json) std::cout << result.dump() << "\n";

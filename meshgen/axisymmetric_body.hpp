@@ -42,7 +42,8 @@ struct ProfileSegment {
   double integral_r2_dx() const;
 };
 
-// A circle on the body surface, x = const, radius r: a feature the mesher protects.
+// A circle on the body surface, x = const, radius r: a feature the mesher protects. r = 0 is a
+// sharp point on the axis (a cone's tip).
 struct FeatureCircle {
   double x, r;
   std::string why;

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "body_mesher.hpp"
@@ -43,6 +44,8 @@ constexpr double kFeatureSampling = 16.0; // polyline points per mesh size along
 // protected feature circles (their protecting balls must stay empty).
 std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, double spacing) {
   std::vector<Eigen::Vector3d> seeds;
+  bool tip = false;  // a tip has a protected generator line at azimuth 0: keep seeds off it
+  for (const auto& f : body.features()) tip |= f.r == 0.0;
   for (const auto& seg : body.segments()) {
     const int n = std::max(1, int(std::ceil(seg.length() / spacing)));
     for (int i = 0; i < n; ++i) {
@@ -54,6 +57,7 @@ std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, doub
       const int m = std::max(1, int(std::ceil(2 * M_PI * q.y() / spacing)));
       for (int k = 0; k < m; ++k) {
         const double phi = 2 * M_PI * (k + 0.5 * (i % 2)) / m;
+        if (tip && 2 * q.y() * std::abs(std::sin(phi / 2)) < 1.5 * spacing) continue;
         seeds.emplace_back(q.x(), q.y() * std::cos(phi), q.y() * std::sin(phi));
       }
     }
@@ -129,8 +133,27 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   // finer than the mesh (sagitta (h/16)^2 / 8r), or the body vertices there miss the surface.
   std::vector<Polyline> features;
   const double h_wall = opt.sizing.at_distance(0.0);
-  for (const auto& f : body.features())
-    features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall / kFeatureSampling));
+  for (const auto& f : body.features()) {
+    if (f.r > 0) {
+      features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall / kFeatureSampling));
+      continue;
+    }
+    // A tip on the axis: protect it as the end of a generator line (along the first profile
+    // segment, at azimuth 0) that ends on the next feature circle's first point.
+    const geom::ProfileSegment& seg = body.segments().front();
+    bool ends_on_circle = false;
+    for (const auto& g : body.features())
+      ends_on_circle |= g.r > 0 && std::hypot(g.x - seg.b.x(), g.r - seg.b.y()) < 1e-12;
+    if (!ends_on_circle)
+      throw std::invalid_argument(body.name() + ": a tip needs a feature circle where the first profile segment ends");
+    const int n = std::max(2, int(std::ceil(seg.length() / (h_wall / kFeatureSampling))));
+    Polyline generator;
+    for (int i = 0; i <= n; ++i) {
+      const geom::Vec2 q = seg.point(double(i) / n);
+      generator.emplace_back(q.x(), q.y(), 0.0);
+    }
+    features.push_back(generator);
+  }
   features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R) / kFeatureSampling));
   domain.add_features(features.begin(), features.end());
 

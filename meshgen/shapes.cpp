@@ -80,7 +80,7 @@ AxisymmetricBody make_sharp_cone(double half_angle_deg, double length) {
   return AxisymmetricBody("cone",
                           {ProfileSegment::line({0, 0}, {length, rb}),
                            ProfileSegment::line({length, rb}, {length, 0})},
-                          {{length, rb, "base corner"}});
+                          {{0.0, 0.0, "tip"}, {length, rb, "base corner"}});
 }
 
 }  // namespace ft::geom

@@ -20,5 +20,6 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt);
 // The verifications.
 nlohmann::ordered_json freestream_fixed(const Options& opt);
 nlohmann::ordered_json mms(const Options& opt);
+nlohmann::ordered_json cone(const Options& opt, double half_angle_deg);
 
 }  // namespace ft::verify

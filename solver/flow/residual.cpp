@@ -77,7 +77,14 @@ void Residual::prepare(const std::vector<State>& q) {
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
 }
 
-PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other) const {
+void Residual::freeze_limiter() {
+  if (freeze_state_ != Freeze::Off) return;
+  phi_.assign(2 * size_t(mesh_.n_faces()), {1, 1, 1, 1, 1});
+  freeze_state_ = Freeze::Recording;
+}
+
+PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
+                                    int side) const {
   const auto& t = mesh_.cell_nodes[c];
   const PrimitiveArray& wc = cell_w_[c];
   const PrimitiveArray& w4 = node_w_[t[k]];
@@ -87,7 +94,16 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
     const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
-    out[v] = wc[v] + (config_.limiter ? minmod(delta, w_other[v] - wc[v]) : delta);
+    if (!config_.limiter) {
+      out[v] = wc[v] + delta;
+    } else if (freeze_state_ == Freeze::Frozen) {
+      out[v] = wc[v] + double(phi_[2 * size_t(f) + side][v]) * delta;
+    } else {
+      const double limited = minmod(delta, w_other[v] - wc[v]);  // eqs. (10)-(12)
+      out[v] = wc[v] + limited;
+      if (freeze_state_ == Freeze::Recording)
+        phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;
+    }
   }
   return out;
 }
@@ -108,11 +124,11 @@ bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql
     return config_.order == 1;
   }
   const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
-  const PrimitiveArray wl = face_value(o, owner_local_[f], other);
+  const PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);
   bool ok = wl[0] > 0.0 && wl[4] > 0.0;
   PrimitiveArray wr{};
   if (nb >= 0) {
-    wr = face_value(nb, neighbour_local_[f], cell_w_[o]);
+    wr = face_value(nb, neighbour_local_[f], cell_w_[o], f, 1);
     ok = ok && wr[0] > 0.0 && wr[4] > 0.0;
   }
   if (!ok) {  // keep the face states physical: first order here
@@ -173,6 +189,7 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
     }
   }
   fallbacks_ = fallbacks;
+  if (freeze_state_ == Freeze::Recording && config_.order == 2) freeze_state_ = Freeze::Frozen;
 }
 
 void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double>& p) {

@@ -65,6 +65,12 @@ class Residual {
 
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
+  // Limiter freezing for steady runs: the next evaluate() records, per face side and variable,
+  // the limited increment as a fraction of the unlimited one (eq. 10: phi); later evaluations use
+  // those phi instead of recomputing them, so the residual becomes differentiable and can keep
+  // falling where the minmod switch would otherwise chatter (a stall at two to three orders).
+  void freeze_limiter();
+  bool limiter_frozen() const { return freeze_state_ == Freeze::Frozen; }
 
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }
@@ -74,7 +80,7 @@ class Residual {
   // Order 2: cell and nodal primitive values of q.
   void prepare(const std::vector<State>& q);
   // Reconstructed primitive state of cell c on its local face k, limited against w_other.
-  PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other) const;
+  PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
   PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
   // The owner-side (and neighbour-side) face states; false if reconstruction fell back.
   bool face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const;
@@ -92,6 +98,8 @@ class Residual {
   std::vector<State> source_volume_;       // S(x_i) V_i, if a source is given
   bool any_first_order_cell_ = false;
   long fallbacks_ = 0;
+  enum class Freeze { Off, Recording, Frozen } freeze_state_ = Freeze::Off;
+  mutable std::vector<std::array<float, 5>> phi_;  // per face side (2 f + side)
 };
 
 }  // namespace ft::flow

@@ -178,6 +178,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.cm_tolerance = st["cm_tolerance"];
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
+  c.steady.freeze_limiter_after = st["freeze_limiter_after"];
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];
   c.dynamics.inertia = d["inertia"];

@@ -44,6 +44,7 @@ struct Case {
     double cm_tolerance;
     long history_every;
     long first_order_iterations;
+    long freeze_limiter_after;
   } steady;
   struct Dynamics {
     std::string mode;

@@ -131,6 +131,8 @@ std::vector<SchemaKey> build() {
       num("steady.cm_tolerance", 1e-5, 0, 1, "Band of Cm over steady.cm_window", kExclusive),
       integer("steady.first_order_iterations", 300, 0, 100000000,
               "A second-order steady run starts with this many first-order iterations"),
+      integer("steady.freeze_limiter_after", 1500, 0, 100000000,
+              "Iterations after which a second-order steady run freezes its limiter (0: never)"),
       integer("steady.history_every", 10, 1, 1000000, "Iterations between history rows"),
 
       choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed"},

@@ -45,6 +45,8 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   if (order == 2 && c.steady.first_order_iterations > 0) residual.set_order(1);
   for (long it = 0; it < c.steady.max_iterations; ++it) {
     if (it == c.steady.first_order_iterations) residual.set_order(order);
+    if (order == 2 && c.steady.freeze_limiter_after > 0 && it == c.steady.freeze_limiter_after)
+      residual.freeze_limiter();
     timestep::time_steps(residual, q, c.flow.cfl, true, lambda, dt);
     rk.step(q, dt, it, /*local_steps=*/true);
     const double r = rms_density_residual(m, rk.first_stage_residual());

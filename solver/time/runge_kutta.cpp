@@ -15,7 +15,7 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
 namespace {
 constexpr int kFallbackPasses = 3;
 constexpr int kHalvings = 12;
-constexpr int kFallbackSteps = 200;  // a fallen-back cell stays first order this many steps
+constexpr int kFallbackSteps = 1 << 30;  // a fallen-back cell stays first order this many steps
 }
 
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {

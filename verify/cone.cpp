@@ -1,0 +1,91 @@
+// Validation against exact theory: a sharp cone at zero incidence at Mach 4. The surface pressure
+// coefficient on the conical surface away from the tip and the base (0.3 L <= x <= 0.8 L) against
+// the Taylor-Maccoll solution, on a sequence of meshes; required within 2% on the finest, with the
+// error decreasing under refinement.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "case_geometry.hpp"
+#include "io/case_file.hpp"
+#include "run/steady.hpp"
+#include "taylor_maccoll.hpp"
+#include "verification.hpp"
+
+namespace ft::verify {
+
+namespace {
+io::Case cone_case(double half_angle, const std::string& level, int order) {
+  const std::string text = R"({"geometry": {"body": "cone", "cone": {"half_angle_deg": )" +
+                           std::to_string(half_angle) + R"(, "length": 1.0},
+      "center_of_gravity": [0.5, 0.0, 0.0]},
+    "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "wall_size": 0.02, "growth": 0.12,
+             "max_size": 0.25, "farfield_facet_size": 0.25},
+    "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": )" +
+                           std::to_string(order) + R"(},
+    "steady": {"max_iterations": 3000, "residual_orders": 4}})";
+  return io::parse_case(text, "cone" + std::to_string(int(half_angle)) + "_" + level + ".json");
+}
+}  // namespace
+
+nlohmann::ordered_json cone(const Options& opt, double half_angle) {
+  const std::string name = "cone" + std::to_string(int(half_angle));
+  const ConeFlow exact = taylor_maccoll(4.0, half_angle);
+  const std::vector<std::string> levels =
+      opt.level.empty() ? std::vector<std::string>{"coarse", "medium", "fine"} : std::vector<std::string>{opt.level};
+  const int order = 2;
+  std::cout << name << ": sharp cone, half-angle " << half_angle << " deg, Mach 4, zero incidence\n"
+            << "  Taylor-Maccoll: shock angle " << exact.shock_angle_deg << " deg, surface Mach "
+            << exact.surface_mach << ", Cp " << exact.cp << "\n";
+  nlohmann::ordered_json out{{"name", name}, {"cp_exact", exact.cp}, {"shock_angle_deg", exact.shock_angle_deg},
+                             {"order", order}};
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<double> errors;
+  double cp_last = NAN;
+  for (const auto& level : levels) {
+    io::Case c = cone_case(half_angle, level, order);
+    if (opt.steps > 0) c.steady.max_iterations = opt.steps;
+    const auto body = meshgen::body_from_case(c);
+    const mesh::TetMesh m = mesh::TetMesh::build(
+        meshgen::mesh_fluid_domain(body, meshgen::mesher_options_from_case(c)), name + " " + level);
+    flow::Residual residual(m, run::flow_config_from_case(c));
+    std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+    const run::SteadyResult r = run::solve_steady(residual, q, c);
+    std::vector<double> p;
+    residual.boundary_pressure(q, p);
+    const auto& fs = residual.config().free_stream;
+    double area = 0, cp_area = 0;
+    for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+      const mesh::Index b = f - m.n_interior_faces;
+      const mesh::Vec3& x = m.face_centroid[f];
+      // Conical surface (not the base): its outward normal has a negative x part, the face's
+      // area vector (into the body) a positive one.
+      if (m.boundary_tag[b] != mesh::kBody || x.x() < 0.3 || x.x() > 0.8 || m.face_area[f].x() <= 0) continue;
+      const double a = m.face_area[f].norm();
+      area += a;
+      cp_area += a * (p[b] - fs.pressure()) / fs.dynamic_pressure();
+    }
+    const double cp = cp_area / area;
+    const double err = std::abs(cp - exact.cp) / exact.cp;
+    errors.push_back(err);
+    cp_last = cp;
+    std::cout << "  " << std::setw(6) << level << ": " << m.n_cells() << " cells, Cp " << cp << ", error "
+              << 100 * err << " %  (" << r.iterations << " it, " << r.stopped_by << ", residual down "
+              << r.residual_drop_orders << " orders, " << r.total_fallback_cells << " fallbacks)\n" << std::flush;
+    rows.push_back({{"level", level}, {"cells", m.n_cells()}, {"cp_computed", cp}, {"rel_error", err},
+                    {"iterations", r.iterations}, {"stopped_by", r.stopped_by},
+                    {"residual_drop_orders", r.residual_drop_orders}});
+  }
+  bool decreasing = true;
+  for (size_t i = 1; i < errors.size(); ++i) decreasing = decreasing && errors[i] < errors[i - 1];
+  out["levels"] = rows;
+  out["cp_computed"] = cp_last;
+  out["rel_error"] = errors.back();
+  out["error_decreasing"] = decreasing;
+  out["passed"] = errors.back() <= 0.02 && decreasing;
+  std::cout << "  " << (out["passed"].get<bool>() ? "PASSED" : "FAILED") << ": error " << 100 * errors.back()
+            << " % on the finest mesh (<= 2 %), decreasing: " << (decreasing ? "yes" : "no") << "\n";
+  return out;
+}
+
+}  // namespace ft::verify
