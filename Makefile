@@ -47,6 +47,8 @@ verify: build
 	verify/mesh_levels.sh $(BUILD)/bin/freetrim reports/verify/mesh_levels
 	$(BUILD)/bin/freetrim verify mms --json | tee reports/verify/mms.log
 	$(BUILD)/bin/freetrim verify freestream-fixed --json | tee reports/verify/freestream_fixed.log
+	$(BUILD)/bin/freetrim verify cone15 --json | tee reports/verify/cone15.log
+	$(BUILD)/bin/freetrim verify cone20 --json | tee reports/verify/cone20.log
 	$(BUILD)/bin/freetrim bench --json | tee reports/verify/bench.log
 
 debug:

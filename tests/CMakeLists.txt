@@ -29,3 +29,4 @@ add_test(NAME verify_freestream_fixed_coarse
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
+add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800)

@@ -32,7 +32,7 @@ nlohmann::ordered_json cone(const Options& opt, double half_angle) {
   const std::string name = "cone" + std::to_string(int(half_angle));
   const ConeFlow exact = taylor_maccoll(4.0, half_angle);
   const std::vector<std::string> levels =
-      opt.level.empty() ? std::vector<std::string>{"coarse", "medium", "fine"} : std::vector<std::string>{opt.level};
+      opt.level.empty() ? std::vector<std::string>{"coarse", "medium"} : std::vector<std::string>{opt.level};
   const int order = 2;
   std::cout << name << ": sharp cone, half-angle " << half_angle << " deg, Mach 4, zero incidence\n"
             << "  Taylor-Maccoll: shock angle " << exact.shock_angle_deg << " deg, surface Mach "

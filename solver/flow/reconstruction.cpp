@@ -7,6 +7,9 @@ namespace ft::flow {
 
 NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights)
     : mesh_(m), weight_(m.node_cells.size()) {
+  auto inverse_distance = [&](mesh::Index k0, mesh::Index k1, mesh::Index n) {
+    for (mesh::Index k = k0; k < k1; ++k) weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
+  };
   for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
     const mesh::Index k0 = m.node_cell_offset[n], k1 = m.node_cell_offset[n + 1];
     if (weights == Weights::PseudoLaplacian) {
@@ -19,14 +22,18 @@ NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights wei
       }
       const Vec3 lambda = inertia.ldlt().solve(-r);
       bool clipped = false;
+      double sum = 0;
       for (mesh::Index k = k0; k < k1; ++k) {
         const double w = 1.0 + lambda.dot(m.cell_centroid[m.node_cells[k]] - m.x[n]);
         weight_[k] = std::clamp(w, 0.0, 2.0);
         clipped |= weight_[k] != w;
+        sum += weight_[k];
       }
       clipped_nodes_ += clipped;
+      // A stencil too small to fix lambda (a box corner with one or two cells): inverse distance.
+      if (!(sum > 1e-12) || !lambda.allFinite() || k1 - k0 < 4) inverse_distance(k0, k1, n);
     } else {
-      for (mesh::Index k = k0; k < k1; ++k) weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
+      inverse_distance(k0, k1, n);
     }
     double sum = 0;
     for (mesh::Index k = k0; k < k1; ++k) sum += weight_[k];
