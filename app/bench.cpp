@@ -8,18 +8,13 @@
 
 #include "case_geometry.hpp"
 #include "flow/residual.hpp"
-#include "io/case_file.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::app {
 
 nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int repeats) {
-  const io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level +
-                                        R"("}, "flow": {"reference_velocity": "freestream"}})",
-                                    "bench");
-  const mesh::TetMesh m = mesh::TetMesh::build(
-      meshgen::mesh_fluid_domain(meshgen::body_from_case(c), meshgen::mesher_options_from_case(c)),
-      "capsule " + level);
+  const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(meshgen::reference_capsule_case(level)),
+                                               "capsule " + level);
   flow::FlowConfig cfg;
   cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
   cfg.order = 1;

@@ -54,7 +54,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
       std::cout << "meshing " << body.name() << ", level " << c.mesh.level << " (size scale "
                 << c.mesh.size_scale << "), far field radius " << opt.farfield_radius
                 << " D ...\n" << std::flush;
-    raw = meshgen::mesh_fluid_domain(body, opt, &timings);
+    raw = meshgen::generate_mesh(c, &timings);
   }
   const double mesh_seconds = seconds_since(t0);  // meshing, or reading the file
   MeshStep step{mesh::TetMesh::build(std::move(raw), source), {}};

@@ -9,6 +9,11 @@ namespace ft::meshgen {
 
 geom::AxisymmetricBody body_from_case(const io::Case& c);
 MesherOptions mesher_options_from_case(const io::Case& c);
+// The case's body meshed with the case's options (CGAL; in the ft_cgal_mesher library).
+mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr);
+// The reference capsule (every default of the schema) at a mesh level: what the verifications
+// and the benchmark use.
+io::Case reference_capsule_case(const std::string& level);
 
 struct BodyFit {
   mesh::Index body_vertices = 0;

@@ -13,11 +13,7 @@
 using namespace ft;
 
 namespace {
-io::Case capsule_case(const std::string& level) {
-  return io::parse_case(R"({"mesh": {"level": ")" + level +
-                            R"("}, "flow": {"reference_velocity": "freestream"}})",
-                        "capsule_" + level + ".json");
-}
+io::Case capsule_case(const std::string& level) { return meshgen::reference_capsule_case(level); }
 
 struct Meshed {
   mesh::RawMesh raw;
@@ -30,8 +26,7 @@ const Meshed& meshed(const std::string& level) {
   auto it = cache.find(level);
   if (it == cache.end()) {
     const io::Case c = capsule_case(level);
-    mesh::RawMesh raw = meshgen::mesh_fluid_domain(meshgen::body_from_case(c),
-                                                   meshgen::mesher_options_from_case(c));
+    mesh::RawMesh raw = meshgen::generate_mesh(c);
     mesh::TetMesh m = mesh::TetMesh::build(raw, level);
     it = cache.emplace(level, Meshed{std::move(raw), std::move(m)}).first;
   }
@@ -41,8 +36,7 @@ const Meshed& meshed(const std::string& level) {
 
 TEST(Mesher, IsDeterministicBitForBit) {
   const io::Case c = capsule_case("coarse");
-  const mesh::RawMesh again = meshgen::mesh_fluid_domain(meshgen::body_from_case(c),
-                                                         meshgen::mesher_options_from_case(c));
+  const mesh::RawMesh again = meshgen::generate_mesh(c);
   const mesh::RawMesh& first = meshed("coarse").raw;
   ASSERT_EQ(first.nodes.size(), again.nodes.size());
   EXPECT_EQ(first.nodes, again.nodes);

@@ -45,9 +45,7 @@ nlohmann::ordered_json cone(const Options& opt, double half_angle) {
   for (const auto& level : levels) {
     io::Case c = cone_case(half_angle, level, order);
     if (opt.steps > 0) c.steady.max_iterations = opt.steps;
-    const auto body = meshgen::body_from_case(c);
-    const mesh::TetMesh m = mesh::TetMesh::build(
-        meshgen::mesh_fluid_domain(body, meshgen::mesher_options_from_case(c)), name + " " + level);
+    const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), name + " " + level);
     flow::Residual residual(m, run::flow_config_from_case(c));
     std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
     const run::SteadyResult r = run::solve_steady(residual, q, c);

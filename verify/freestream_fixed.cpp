@@ -6,7 +6,6 @@
 
 #include "case_geometry.hpp"
 #include "flow/residual.hpp"
-#include "io/case_file.hpp"
 #include "time/runge_kutta.hpp"
 #include "verification.hpp"
 
@@ -16,12 +15,8 @@ nlohmann::ordered_json freestream_fixed(const Options& opt) {
   const std::string level = opt.level.empty() ? "medium" : opt.level;
   const long steps = opt.steps > 0 ? opt.steps : 1000;
   const double threshold = 1e-13;
-  const io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level +
-                                        R"("}, "flow": {"reference_velocity": "freestream"}})",
-                                    "freestream-fixed");
-  const mesh::TetMesh m = mesh::TetMesh::build(
-      meshgen::mesh_fluid_domain(meshgen::body_from_case(c), meshgen::mesher_options_from_case(c)),
-      "capsule " + level);
+  const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(meshgen::reference_capsule_case(level)),
+                                               "capsule " + level);
   std::cout << "free-stream preservation, fixed " << level << " capsule mesh (" << m.n_cells()
             << " cells, wall replaced by far field), " << steps << " steps, order 2\n";
   nlohmann::ordered_json out{{"name", "freestream-fixed"}, {"level", level}, {"cells", m.n_cells()},
