@@ -75,8 +75,6 @@ TEST(Residual, ResultsDoNotDependOnTheThreadCount) {
   flow::Residual res(m, cfg);
   std::vector<flow::State> q(size_t(m.n_cells()), cfg.free_stream.state()), r1(q.size()), r2(q.size());
   for (mesh::Index c = 0; c < m.n_cells(); ++c) q[c][0] *= 1.0 + 0.1 * std::sin(double(c));
-  res.evaluate(q, {}, r1);
-  EXPECT_GT(res.fallback_faces(), -1);
   omp_set_num_threads(1);
   res.evaluate(q, {}, r1);
   omp_set_num_threads(2);

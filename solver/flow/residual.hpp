@@ -53,7 +53,8 @@ class Residual {
 
   // Pressure on each boundary face (index f - n_interior_faces), as the wall flux sees it.
   void boundary_pressure(const std::vector<State>& q, std::vector<double>& p);
-  // Faces where the last evaluate() fell back to first order (non-positive reconstruction).
+  // Faces the last evaluate() computed at first order although the order is 2: a reconstructed
+  // density or pressure that was not positive, or a cell held at first order.
   long fallback_faces() const { return fallbacks_; }
   // Cells whose faces are all evaluated at first order (the a-posteriori fallback of the time
   // stepper: a cell whose second-order update left the admissible set), for the next `steps`
