@@ -13,13 +13,16 @@ target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SO
 target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_LIBRARIES})
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+# ctest runs two tests at once on the 2-core machines: each test gets one OpenMP thread, since
+# oversubscribed OpenMP threads spin-wait and slow everything several-fold.
+set(FREETRIM_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 # Tests that mesh with CGAL (seconds each): the mesher's contract on real capsule meshes.
 add_executable(mesher_tests test_mesher.cpp)
 target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
-gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 
@@ -30,3 +33,6 @@ add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --re
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
 add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800)
+
+set_tests_properties(cli verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse bench_smoke
+                     PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")

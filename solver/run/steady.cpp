@@ -54,7 +54,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     residual.boundary_pressure(q, p_wall);
     out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
     out.iterations = it + 1;
-    out.residual_drop_orders = r > 0 ? std::log10(r_first / r) : 16.0;
+    out.residual_drop_orders = r > 0 ? std::log10(r_first / r) : (r == 0 ? 16.0 : 0.0);  // NaN: none
     cm_window.push_back(out.loads.cm);
     if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm,

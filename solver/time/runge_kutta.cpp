@@ -16,14 +16,16 @@ namespace {
 constexpr int kFallbackPasses = 3;
 constexpr int kHalvings = 12;
 constexpr int kFallbackSteps = 1 << 30;  // a fallen-back cell stays first order this many steps
+
+bool admissible(const flow::Gas& gas, const flow::State& q) {
+  return q[0] > 0.0 && gas.pressure(q) > 0.0 && std::isfinite(q[4]);
+}
 }
 
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
   const auto& m = residual_.mesh();
   const auto& gas = residual_.config().gas;
-  auto bad = [&](mesh::Index c) {
-    return !(q[c][0] > 0.0) || !(gas.pressure(q[c]) > 0.0) || !std::isfinite(q[c][4]);
-  };
+  auto bad = [&](mesh::Index c) { return !admissible(gas, q[c]); };
   long count = 0;  // a parallel count first: almost always zero, and then nothing is allocated
 #pragma omp parallel for reduction(+ : count) schedule(static)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) count += bad(c);
@@ -63,7 +65,6 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   for (int k = 0; k < 4; ++k) {
     q_in_ = q;
     update(q, dt, kStageCoefficients[k]);
-    if (k == 0) r0_ = r_;
     std::vector<mesh::Index> bad = bad_cells(q);
     for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
       fallback_cells_ += long(bad.size());
@@ -71,11 +72,19 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       update(q, dt, kStageCoefficients[k]);
       bad = bad_cells(q);
     }
+    // Halving a cell's step needs no new residual: redo only those cells' updates.
+    const auto& m = residual_.mesh();
     for (int halving = 0; local_steps && !bad.empty() && halving < kHalvings; ++halving) {
-      for (mesh::Index c : bad) dt_[c] *= 0.5;
-      update(q, dt, kStageCoefficients[k]);
-      bad = bad_cells(q);
+      std::vector<mesh::Index> still;
+      for (mesh::Index c : bad) {
+        dt_[c] *= 0.5;
+        const double s = kStageCoefficients[k] * dt_[c] / m.volume[c];
+        for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
+        if (!admissible(residual_.config().gas, q[c])) still.push_back(c);
+      }
+      bad.swap(still);
     }
+    if (k == 0) r0_ = r_;  // after the fallbacks: the residual the stage actually used
     if (!bad.empty()) {
       const std::vector<flow::State> failed = q;
       q = q0_;  // the last good level

@@ -8,7 +8,8 @@
 // A-posteriori positivity fallback: if a stage leaves a cell with non-positive density or
 // pressure, the stage is redone with first-order fluxes on the faces of those cells (first order
 // with split fluxes keeps states positive under the CFL condition), up to kFallbackPasses times;
-// the cells stay first order for the rest of the step and kFallbackSteps steps more. The JST stages are not convex
+// the cells stay first order from then on (a cell flipping between the orders every step stalls
+// a steady run). The JST stages are not convex
 // combinations of forward-Euler steps, so that alone does not guarantee positivity; with local
 // time steps (steady runs, where each cell's step is free) the step of a cell that is still bad
 // is then halved, up to kHalvings times. Only if that fails does the step stop, naming the cell.
