@@ -4,7 +4,7 @@
 #   make verify  the verification studies (mesh levels, MMS order of accuracy, free-stream
 #                preservation, benchmark), written under reports/verify/
 #   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
-#                mesher's (CGAL in Debug takes minutes for one capsule mesh)
+#                mesher, command-line and verification ones (minutes each in Debug)
 BUILD      ?= build
 BUILD_TYPE ?= Release
 NATIVE     ?= OFF
@@ -53,7 +53,7 @@ verify: build
 
 debug:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \
-	  BUILD_TYPE=Debug SANITIZE=ON TEST_EXCLUDE='^Mesher|^cli$$' 
+	  BUILD_TYPE=Debug SANITIZE=ON TEST_EXCLUDE='^Mesher|^cli|^verify_|^bench_'
 
 clean:
 	rm -rf $(BUILD) build-debug
