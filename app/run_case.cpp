@@ -62,6 +62,9 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
     } catch (const timestep::NonPhysicalState& e) {
       s["status"] = "failed";
       s["reason"] = e.what();
+      // q holds the last good level: keep it for a look at what went wrong.
+      io::write_volume_fields(dir + "/last_good_fields.vtu", m, q, residual.config().free_stream);
+      s["last_good_state"] = dir + "/last_good_fields.vtu";
     }
   }
   s["mesh"] = mesh_summary;
