@@ -43,23 +43,12 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
   }
 }
 
-void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells, int steps) {
+void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells) {
   first_order_cell_.resize(size_t(mesh_.n_cells()), 0);
-  for (mesh::Index c : cells) first_order_cell_[c] = std::max(first_order_cell_[c], int32_t(steps));
-  any_first_order_cell_ = !cells.empty() || any_first_order_cell_;
-}
-
-void Residual::age_first_order_cells() {
-  if (!any_first_order_cell_) return;
-  bool any = false;
-  for (auto& left : first_order_cell_)
-    if (left > 0) any |= --left > 0;
-  any_first_order_cell_ = any;
-}
-
-long Residual::first_order_cells() const {
-  if (!any_first_order_cell_) return 0;
-  return long(std::count_if(first_order_cell_.begin(), first_order_cell_.end(), [](int32_t l) { return l > 0; }));
+  for (mesh::Index c : cells) {
+    first_order_count_ += !first_order_cell_[c];
+    first_order_cell_[c] = 1;
+  }
 }
 
 void Residual::set_order(int order) {
@@ -118,7 +107,7 @@ PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
 bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const {
   const mesh::Index o = mesh_.face_owner[f], nb = mesh_.face_neighbour[f];
   if (config_.order == 1 ||
-      (any_first_order_cell_ && (first_order_cell_[o] || (nb >= 0 && first_order_cell_[nb])))) {
+      (first_order_count_ > 0 && (first_order_cell_[o] || (nb >= 0 && first_order_cell_[nb])))) {
     ql = q[o];
     if (nb >= 0) qr = q[nb];
     return config_.order == 1;

@@ -56,13 +56,11 @@ class Residual {
   // Faces the last evaluate() computed at first order although the order is 2: a reconstructed
   // density or pressure that was not positive, or a cell held at first order.
   long fallback_faces() const { return fallbacks_; }
-  // Cells whose faces are all evaluated at first order (the a-posteriori fallback of the time
-  // stepper: a cell whose second-order update left the admissible set), for the next `steps`
-  // calls of age_first_order_cells() (so that a cell does not flip between orders every step,
-  // which stalls a steady run).
-  void set_first_order_cells(const std::vector<mesh::Index>& cells, int steps);
-  void age_first_order_cells();
-  long first_order_cells() const;
+  // Cells whose faces are all evaluated at first order from now on: the a-posteriori fallback
+  // of the time stepper (a cell whose second-order update left the admissible set). They stay
+  // first order, since a cell flipping between the orders every step stalls a steady run.
+  void set_first_order_cells(const std::vector<mesh::Index>& cells);
+  long first_order_cells() const { return first_order_count_; }
 
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
@@ -95,9 +93,9 @@ class Residual {
   std::vector<PrimitiveArray> cell_w_, node_w_;
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
-  std::vector<int32_t> first_order_cell_;  // steps left at first order
+  std::vector<char> first_order_cell_;  // held at first order
   std::vector<State> source_volume_;       // S(x_i) V_i, if a source is given
-  bool any_first_order_cell_ = false;
+  long first_order_count_ = 0;
   long fallbacks_ = 0;
   enum class Freeze { Off, Recording, Frozen } freeze_state_ = Freeze::Off;
   mutable std::vector<std::array<float, 5>> phi_;  // per face side (2 f + side)

@@ -15,7 +15,6 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
 namespace {
 constexpr int kFallbackPasses = 3;
 constexpr int kHalvings = 12;
-constexpr int kFallbackSteps = 1 << 30;  // a fallen-back cell stays first order this many steps
 
 bool admissible(const flow::Gas& gas, const flow::State& q) {
   return q[0] > 0.0 && gas.pressure(q) > 0.0 && std::isfinite(q[4]);
@@ -68,7 +67,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     std::vector<mesh::Index> bad = bad_cells(q);
     for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
       fallback_cells_ += long(bad.size());
-      residual_.set_first_order_cells(bad, kFallbackSteps);
+      residual_.set_first_order_cells(bad);
       update(q, dt, kStageCoefficients[k]);
       bad = bad_cells(q);
     }
@@ -91,7 +90,6 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       fail(failed, bad.front(), iteration, k);
     }
   }
-  residual_.age_first_order_cells();
 }
 
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,
