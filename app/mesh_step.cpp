@@ -62,11 +62,11 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   const double build_seconds = seconds_since(t0) - mesh_seconds;
 
   const mesh::QualitySummary q = mesh::mesh_quality(m);
-  const meshgen::BodyFit fit = meshgen::body_fit(m, body);
+  const meshgen::BodyFit fit = meshgen::body_fit(m, body, opt);
+  const meshgen::ExactDomain exact = meshgen::exact_domain(body, opt);
   double fluid_volume = 0;
   for (double v : m.volume) fluid_volume += v;
-  const double R = opt.farfield_radius;
-  const double exact_fluid_volume = 4.0 / 3.0 * M_PI * R * R * R - body.volume();
+  const double exact_fluid_volume = exact.fluid_volume;
 
   const std::string ftm = out_dir + "/mesh.ftm", vtu = out_dir + "/mesh.vtu";
   const mesh::RawMesh written = m.to_raw();
@@ -97,9 +97,9 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["max_body_vertex_error"] = fit.max_vertex_error;
   s["body_vertices"] = fit.body_vertices;
   s["body_area_mesh"] = fit.surface_area;
-  s["body_area_exact"] = body.surface_area();
+  s["body_area_exact"] = exact.body_area;
   s["body_volume_mesh"] = fit.enclosed_volume;
-  s["body_volume_exact"] = body.volume();
+  s["body_volume_exact"] = exact.body_volume;
   s["fluid_volume_mesh"] = fluid_volume;
   s["fluid_volume_exact"] = exact_fluid_volume;
   s["reoriented_cells"] = m.reoriented_cells;
@@ -122,7 +122,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
               << "  dihedral angles " << q.min_dihedral_deg << " .. " << q.max_dihedral_deg
               << " deg, radius ratio min " << q.min_radius_ratio << " mean " << q.mean_radius_ratio << "\n"
               << "  body vertices within " << fit.max_vertex_error << " D of the surface; body area "
-              << fit.surface_area << " (exact " << body.surface_area() << "), fluid volume "
+              << fit.surface_area << " (exact " << exact.body_area << "), fluid volume "
               << fluid_volume << " (exact " << exact_fluid_volume << ")\n"
               << "  " << s["seconds"].get<double>() << " s (mesher " << timings.refine_seconds << " + "
               << timings.optimise_seconds << " s optimisation), peak memory " << peak_rss_mib()

@@ -1,5 +1,6 @@
 #include "run_case.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -11,13 +12,47 @@
 namespace ft::app {
 
 namespace {
-void write_history(const std::string& path, const std::vector<run::HistoryRow>& rows, double alpha) {
-  std::ofstream out(path);
-  out << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,first_order_cells,fallback_cells\n"
-      << std::setprecision(12);
-  for (const auto& r : rows)
-    out << r.iteration << ",0," << r.residual_rho << "," << r.ca << "," << r.cn << "," << r.cm << ","
-        << alpha << "," << r.first_order_cells << "," << r.fallback_cells << "\n";
+// The steady history, written as it grows (a run that fails keeps it up to the failure).
+class HistoryFile {
+ public:
+  HistoryFile(const std::string& path, double alpha) : out_(path), alpha_(alpha) {
+    out_ << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,first_order_cells,fallback_cells,vacuum_cells\n"
+         << std::setprecision(12);
+  }
+  void write(const run::HistoryRow& r) {
+    out_ << r.iteration << ",0," << r.residual_rho << "," << r.ca << "," << r.cn << "," << r.cm << ","
+         << alpha_ << "," << r.first_order_cells << "," << r.fallback_cells << "," << r.vacuum_cells << "\n" << std::flush;
+  }
+
+ private:
+  std::ofstream out_;
+  double alpha_;
+};
+
+// Where the positivity fallback fired most: printed and kept in the summary.
+void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State>& q, const flow::FreeStream& fs,
+                           const std::vector<int32_t>& steps, nlohmann::ordered_json& out) {
+  std::vector<mesh::Index> cells;
+  for (mesh::Index c = 0; c < m.n_cells(); ++c)
+    if (steps[c] > 0) cells.push_back(c);
+  out["fallback_cells_distinct"] = cells.size();
+  if (cells.empty()) return;
+  const size_t n = std::min<size_t>(5, cells.size());
+  std::partial_sort(cells.begin(), cells.begin() + long(n), cells.end(),
+                    [&](mesh::Index a, mesh::Index b) { return steps[a] > steps[b]; });
+  std::cout << "  positivity fallback in " << cells.size() << " cells; most often:\n";
+  nlohmann::ordered_json top = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < n; ++i) {
+    const mesh::Index c = cells[i];
+    const auto& x = m.cell_centroid[c];
+    const flow::Primitive w = fs.gas.primitive(q[c]);
+    const double mach = w.u.norm() / fs.gas.sound_speed(w.rho, w.p);
+    std::cout << "    cell " << c << " at (" << x.x() << ", " << x.y() << ", " << x.z() << "): " << steps[c]
+              << " steps, now p/p_inf " << w.p / fs.pressure() << ", Mach " << mach << "\n";
+    top.push_back({{"cell", c}, {"x", {x.x(), x.y(), x.z()}}, {"steps", steps[c]},
+                   {"p_over_p_inf", w.p / fs.pressure()}, {"mach", mach}});
+  }
+  out["fallback_cells_most"] = top;
 }
 }  // namespace
 
@@ -36,27 +71,32 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
     std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
     std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
     try {
-      const run::SteadyResult r = run::solve_steady(residual, q, c, [](const run::HistoryRow& h) {
+      HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
+      const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
+        history.write(h);
         if (h.iteration % 500 == 1)
           std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
                     << std::setprecision(3) << h.residual_rho << std::defaultfloat
                     << std::setprecision(6) << "  CA " << h.ca << "  CN " << h.cn << "  Cm " << h.cm
-                    << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells << ")"
+                    << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells
+                    << ")  vacuum fixes " << h.vacuum_cells
                     << "\n" << std::flush;
       });
-      write_history(dir + "/history.csv", r.history, c.flow.alpha_deg);
       std::vector<double> p_wall;
       residual.boundary_pressure(q, p_wall);
-      io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
+      io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &r.fallback_steps);
       io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
       s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
                      {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
                      {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
                      {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
+                     {"vacuum_cells_total", r.total_vacuum_cells},
+                     {"last_fallback_iteration", r.last_fallback_iteration},
                      {"seconds", r.seconds}};
       std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down "
                 << r.residual_drop_orders << " orders), " << r.seconds << " s: CA " << r.loads.ca
                 << ", CN " << r.loads.cn << ", Cm " << r.loads.cm << "\n";
+      report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
       s["status"] = r.stopped_by == "max_iterations" ? "incomplete" : "complete";
       if (r.stopped_by == "max_iterations") s["reason"] = "not converged in steady.max_iterations";
     } catch (const timestep::NonPhysicalState& e) {

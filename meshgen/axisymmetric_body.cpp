@@ -105,6 +105,49 @@ AxisymmetricBody::AxisymmetricBody(std::string name, std::vector<ProfileSegment>
                                   " do not join");
 }
 
+namespace {
+// The parameter where segment s crosses x = x_cut, given s.a.x() <= x_cut < s.b.x() (bisection:
+// the profile's segments are monotonic in x where they cross).
+double crossing(const ProfileSegment& s, double x_cut) {
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (s.point(mid).x() <= x_cut ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+AxisymmetricBody AxisymmetricBody::clipped_at(double x_cut) const {
+  std::vector<ProfileSegment> segs;
+  for (const ProfileSegment& s : segs_) {
+    if (s.b.x() <= x_cut) {
+      segs.push_back(s);
+      continue;
+    }
+    if (s.a.x() > x_cut) break;
+    const double t = crossing(s, x_cut);
+    const Vec2 p{x_cut, s.point(t).y()};
+    segs.push_back(s.kind == ProfileSegment::Kind::Line
+                       ? ProfileSegment::line(s.a, p)
+                       : ProfileSegment::arc(s.centre, s.radius, s.phi_a, s.phi_a + t * (s.phi_b - s.phi_a)));
+    segs.back().b = p;  // exactly on the plane
+    std::vector<FeatureCircle> features;
+    for (const FeatureCircle& f : features_)
+      if (f.x < x_cut) features.push_back(f);
+    features.push_back({x_cut, p.y(), "outflow plane"});
+    segs.push_back(ProfileSegment::line(p, {x_cut, 0.0}));
+    return AxisymmetricBody(name_ + " (clipped at x = " + std::to_string(x_cut) + ")", segs, features);
+  }
+  return *this;
+}
+
+double AxisymmetricBody::radius_at_cut(double x_cut) const {
+  for (const ProfileSegment& s : segs_)
+    if (s.a.x() <= x_cut && s.b.x() > x_cut) return s.point(crossing(s, x_cut)).y();
+  return 0.0;
+}
+
 AxisymmetricBody::Nearest AxisymmetricBody::nearest(const Vec2& q) const {
   Nearest best{0, 0.0, std::numeric_limits<double>::infinity()};
   for (size_t i = 0; i < segs_.size(); ++i) {

@@ -66,6 +66,14 @@ class AxisymmetricBody {
   // Closest surface point to p.
   Vec3 closest_point(const Vec3& p) const;
 
+  // The part of the body in front of the plane x = x_cut, closed by the disc there: the profile up
+  // to where it first crosses the plane, then down the plane to the axis. Features behind the
+  // plane are dropped; the cut circle becomes one ("outflow plane"). A body that does not reach
+  // the plane is returned as it is.
+  AxisymmetricBody clipped_at(double x_cut) const;
+  // Radius of the cut circle of clipped_at(x_cut) (0 if the body does not reach the plane).
+  double radius_at_cut(double x_cut) const;
+
   double surface_area() const;   // Pappus, closed form per segment
   double volume() const;         // Pappus, closed form per segment
   double x_min() const { return segs_.front().a.x(); }

@@ -1,7 +1,10 @@
 #pragma once
-// Tetrahedral mesh of the fluid region between an axisymmetric body and a spherical far field,
+// Tetrahedral mesh of the fluid region between an axisymmetric body and a spherical far field
+// (optionally cut by an outflow plane x = const),
 // by CGAL Mesh_3 (implemented in one translation unit, cgal_mesher.cpp, the only one that
 // includes CGAL). Boundary triangles are tagged body / farfield and oriented out of the fluid.
+#include <optional>
+
 #include "axisymmetric_body.hpp"
 #include "mesh/raw_mesh.hpp"
 
@@ -23,6 +26,10 @@ struct MesherOptions {
   double farfield_radius = 5.0;
   Sizing sizing;
   double sliver_bound_deg = 15.0;  // perturbation + exudation target (no time limit: deterministic)
+  // Cut the domain at the plane x = this (an outflow boundary, tagged far field). The body must
+  // then be the one clipped at the plane (AxisymmetricBody::clipped_at), whose cut circle is a
+  // feature.
+  std::optional<double> outflow_plane_x;
 };
 
 struct MesherTimings {

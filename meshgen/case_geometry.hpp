@@ -21,6 +21,16 @@ struct BodyFit {
   double surface_area = 0;      // of the body triangles
   double enclosed_volume = 0;   // by the body triangles (divergence theorem)
 };
-BodyFit body_fit(const mesh::TetMesh& m, const geom::AxisymmetricBody& body);
+// With an outflow plane (opt.outflow_plane_x) the body triangles stop at the plane: the enclosed
+// volume is closed with the cut disc.
+BodyFit body_fit(const mesh::TetMesh& m, const geom::AxisymmetricBody& body, const MesherOptions& opt);
+
+// What the mesh should measure, in closed form: the body's wetted area (without the cut disc of
+// an outflow plane), the body's volume and the fluid volume (sphere, less the cap behind an
+// outflow plane, less the body).
+struct ExactDomain {
+  double body_area, body_volume, fluid_volume;
+};
+ExactDomain exact_domain(const geom::AxisymmetricBody& body, const MesherOptions& opt);
 
 }  // namespace ft::meshgen

@@ -1,7 +1,8 @@
 // The CGAL Mesh_3 translation unit (about 60 s and 3 GB to compile: keep it alone).
 //
 // The fluid domain is the implicit region f(p) < 0 with f = max(|p - c| - R, -d_body(p)):
-// inside the far-field sphere and outside the body. Mesh_3 needs protected features to seed
+// inside the far-field sphere and outside the body; with an outflow plane, also x < x_cut
+// (f = max(..., x - x_cut)), whose circles on the body and on the sphere are protected too. Mesh_3 needs protected features to seed
 // the body surface (shared/notes/platform.md): the body's feature circles (its maximum-diameter
 // circle and any sharp edge) and one great circle of the far field are protected polylines.
 // Determinism: CGAL's default random generator is reseeded (as make_mesh_3 does), the domain gets its own
@@ -18,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -42,7 +44,7 @@ constexpr double kFeatureSampling = 16.0; // polyline points per mesh size along
 
 // Points on the body surface about `spacing` apart (rings along the profile), away from the
 // protected feature circles (their protecting balls must stay empty).
-std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, double spacing) {
+std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, double spacing, double x_cut) {
   std::vector<Eigen::Vector3d> seeds;
   bool tip = false;  // a tip has a protected generator line at azimuth 0: keep seeds off it
   for (const auto& f : body.features()) tip |= f.r == 0.0;
@@ -53,7 +55,7 @@ std::vector<Eigen::Vector3d> body_seeds(const geom::AxisymmetricBody& body, doub
       bool near_feature = false;
       for (const auto& f : body.features())
         near_feature |= std::hypot(q.x() - f.x, q.y() - f.r) < 1.5 * spacing;
-      if (near_feature) continue;
+      if (near_feature || q.x() > x_cut - 1.5 * spacing) continue;
       const int m = std::max(1, int(std::ceil(2 * M_PI * q.y() / spacing)));
       for (int k = 0; k < m; ++k) {
         const double phi = 2 * M_PI * (k + 0.5 * (i % 2)) / m;
@@ -119,9 +121,11 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   const auto t0 = clock::now();
   const Eigen::Vector3d c = opt.farfield_centre;
   const double R = opt.farfield_radius;
-  std::function<K::FT(const Point&)> domain_function = [&body, c, R](const Point& p) {
+  const bool cut = opt.outflow_plane_x.has_value();
+  const double x_cut = cut ? *opt.outflow_plane_x : std::numeric_limits<double>::infinity();
+  std::function<K::FT(const Point&)> domain_function = [&body, c, R, x_cut](const Point& p) {
     const Eigen::Vector3d q = vec(p);
-    return std::max((q - c).norm() - R, -body.signed_distance(q));
+    return std::max({(q - c).norm() - R, -body.signed_distance(q), q.x() - x_cut});
   };
   namespace params = CGAL::parameters;
   CGAL::Random domain_rng(0);
@@ -154,7 +158,13 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
     }
     features.push_back(generator);
   }
-  features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R) / kFeatureSampling));
+  if (cut) {  // the plane's rim on the sphere (the far field's protected circle)
+    const double rim = std::sqrt(R * R - (x_cut - c.x()) * (x_cut - c.x()));
+    const Eigen::Vector3d centre(x_cut, c.y(), c.z());
+    features.push_back(circle(centre, {0, 1, 0}, {0, 0, 1}, rim, opt.sizing.at_distance(rim) / kFeatureSampling));
+  } else {
+    features.push_back(circle(c, {1, 0, 0}, {0, 1, 0}, R, opt.sizing.at_distance(R) / kFeatureSampling));
+  }
   domain.add_features(features.begin(), features.end());
 
   const EdgeSizeField size{&body, &opt.sizing};
@@ -174,7 +184,7 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
   const auto surface = domain.index_from_surface_patch_index(Domain::Surface_patch_index(0, 1));
   const auto weighted = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
-  for (const Eigen::Vector3d& p : body_seeds(body, kSeedSpacing * h_wall)) {
+  for (const Eigen::Vector3d& p : body_seeds(body, kSeedSpacing * h_wall, x_cut)) {
     const Tr::Vertex_handle v = c3t3.triangulation().insert(weighted(Point(p.x(), p.y(), p.z())));
     if (v == Tr::Vertex_handle()) continue;  // hidden by a protecting ball
     c3t3.set_dimension(v, 2);
@@ -218,7 +228,8 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
       if ((b - a).cross(cc - a).dot(a - opposite) < 0) std::swap(tri[1], tri[2]);
       const Eigen::Vector3d centroid = (a + b + cc) / 3.0;
       m.boundary_faces.push_back(tri);
-      m.boundary_tags.push_back((centroid - c).norm() > 0.5 * R ? mesh::kFarField : mesh::kBody);
+      const bool on_plane = cut && std::abs(centroid.x() - x_cut) < 1e-6 * R;
+      m.boundary_tags.push_back((centroid - c).norm() > 0.5 * R || on_plane ? mesh::kFarField : mesh::kBody);
     }
   const auto t3 = clock::now();
   if (timings) {

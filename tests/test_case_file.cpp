@@ -100,6 +100,19 @@ TEST(CaseFile, MissingRequiredKeyAndBadJsonAreErrors) {
   EXPECT_THROW(ft::io::load_case("/nonexistent/case.json"), CaseError);
 }
 
+TEST(CaseFile, OutflowPlaneIsOptionalAndChecked) {
+  const std::string base = R"({"flow": {"reference_velocity": "freestream"}, "geometry": {"body": "cone"}, "mesh": )";
+  EXPECT_FALSE(ft::io::parse_case(base + R"({}})", "a.json").mesh.outflow_plane_x.has_value());
+  EXPECT_FALSE(ft::io::parse_case(base + R"({"outflow_plane_x": null}})", "a.json").mesh.outflow_plane_x.has_value());
+  EXPECT_EQ(*ft::io::parse_case(base + R"({"outflow_plane_x": 0.9}})", "a.json").mesh.outflow_plane_x, 0.9);
+  try {
+    ft::io::parse_case(base + R"({"outflow_plane_x": "far"}})", "a.json");
+    FAIL() << "a string was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh.outflow_plane_x"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CaseFile, RelativeMeshFileIsRelativeToTheCaseFile) {
   const Case c = parse_case(R"({"mesh": {"file": "../meshes/m.msh"}, "flow": {"reference_velocity": "sound"}})",
                             "cases/studies/a.json");

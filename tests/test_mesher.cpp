@@ -61,7 +61,7 @@ TEST(Mesher, MediumQualityAndBodyFit) {
   EXPECT_GT(q.min_radius_ratio, 0.05);
   EXPECT_GT(q.min_volume, 0.0);
   EXPECT_EQ(m.reoriented_cells, 0);
-  const meshgen::BodyFit fit = meshgen::body_fit(m, body);
+  const meshgen::BodyFit fit = meshgen::body_fit(m, body, meshgen::mesher_options_from_case(c));
   EXPECT_LE(fit.max_vertex_error, 1e-3);
   EXPECT_NEAR(fit.surface_area / body.surface_area(), 1.0, 5e-3);
   EXPECT_NEAR(fit.enclosed_volume / body.volume(), 1.0, 5e-3);
@@ -115,4 +115,33 @@ TEST(Mesher, EachLevelAboutDoublesTheCells) {
   const double fine = meshed("fine").mesh.n_cells();
   EXPECT_NEAR(medium / coarse, 2.0, 0.4) << coarse << " -> " << medium;
   EXPECT_NEAR(fine / medium, 2.0, 0.4) << medium << " -> " << fine;
+}
+
+TEST(Mesher, OutflowPlaneCutsTheDomainThroughACone) {
+  const io::Case c = io::parse_case(R"({"geometry": {"body": "cone", "cone": {"half_angle_deg": 20, "length": 1.0},
+      "center_of_gravity": [0.5, 0, 0]}, "flow": {"reference_velocity": "freestream"},
+      "mesh": {"level": "coarse", "farfield_radius": 2.0, "outflow_plane_x": 0.9, "wall_size": 0.03,
+               "growth": 0.15, "max_size": 0.3, "farfield_facet_size": 0.25}})", "cut_cone.json");
+  const auto body = meshgen::body_from_case(c);
+  const auto opt = meshgen::mesher_options_from_case(c);
+  const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "cut cone");
+  double max_x = -1e300, plane_area = 0;
+  for (const auto& x : m.x) max_x = std::max(max_x, x.x());
+  EXPECT_LE(max_x, 0.9 + 1e-7);
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
+    if (std::abs(m.face_centroid[f].x() - 0.9) < 1e-6) {
+      EXPECT_EQ(m.boundary_tag[f - m.n_interior_faces], mesh::kFarField);
+      plane_area += m.face_area[f].norm();
+    }
+  // The plane's annulus between the cone and the sphere (less the segments the rim's chords cut off).
+  const double r_cut = 0.9 * std::tan(20 * M_PI / 180), rim2 = 4.0 - 0.4 * 0.4;
+  EXPECT_NEAR(plane_area / (M_PI * (rim2 - r_cut * r_cut)), 1.0, 0.03);
+  const meshgen::BodyFit fit = meshgen::body_fit(m, body, opt);
+  const meshgen::ExactDomain exact = meshgen::exact_domain(body, opt);
+  EXPECT_LE(fit.max_vertex_error, 1e-6);
+  EXPECT_NEAR(fit.surface_area / exact.body_area, 1.0, 5e-3);
+  EXPECT_NEAR(fit.enclosed_volume / exact.body_volume, 1.0, 5e-3);
+  double fluid = 0;
+  for (double v : m.volume) fluid += v;
+  EXPECT_NEAR(fluid / exact.fluid_volume, 1.0, 0.02);
 }

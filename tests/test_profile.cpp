@@ -165,6 +165,36 @@ TEST(Cone, CornerSideIsRight) {
   EXPECT_NEAR(cone.surface_area(), M_PI * rb * (rb + std::hypot(1.0, rb)), 1e-13);
 }
 
+TEST(Cone, ClippedAtAPlaneIsTheShorterCone) {
+  const AxisymmetricBody cone = make_sharp_cone(20.0, 1.0);
+  const AxisymmetricBody cut = cone.clipped_at(0.9);
+  const AxisymmetricBody shorter = make_sharp_cone(20.0, 0.9);
+  EXPECT_NEAR(cut.volume(), shorter.volume(), 1e-13);
+  EXPECT_NEAR(cut.surface_area(), shorter.surface_area(), 1e-13);
+  EXPECT_NEAR(cone.radius_at_cut(0.9), 0.9 * std::tan(20 * kDeg), 1e-13);
+  ASSERT_EQ(cut.features().size(), 2u);  // the tip and the cut circle; the base corner is gone
+  EXPECT_EQ(cut.features()[1].why, "outflow plane");
+  EXPECT_NEAR(cut.features()[1].r, 0.9 * std::tan(20 * kDeg), 1e-13);
+  EXPECT_NEAR(cut.x_max(), 0.9, 0.0);
+}
+
+TEST(Capsule, ClippedThroughTheShoulderArc) {
+  // A cut through an arc: the clipped volume against a fine quadrature of pi r(x)^2 dx.
+  const AxisymmetricBody capsule = make_capsule(CapsuleParams{});
+  const double x_cut = 0.15;  // through the shoulder torus
+  const AxisymmetricBody cut = capsule.clipped_at(x_cut);
+  EXPECT_NEAR(cut.x_max(), x_cut, 0.0);
+  double v = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = (i + 0.5) / n * x_cut;
+    double lo = 0, hi = 1;  // the radius at x: the largest r with signed distance <= 0
+    for (int k = 0; k < 60; ++k) (capsule.signed_distance({x, 0.5 * (lo + hi), 0}) <= 0 ? lo : hi) = 0.5 * (lo + hi);
+    v += M_PI * lo * lo * x_cut / n;
+  }
+  EXPECT_NEAR(cut.volume() / v, 1.0, 1e-6);
+}
+
 TEST(Capsule, RejectsImpossibleParameters) {
   CapsuleParams p;
   p.shoulder_radius = 0.6;  // larger than the maximum radius

@@ -115,3 +115,36 @@ TEST(Residual, SecondOrderOfAUniformStateIsTheFirstOrderResidual) {
     for (int k = 0; k < 5; ++k) ASSERT_NEAR(a[c][k], b[c][k], 1e-14);
   EXPECT_EQ(r2.fallback_faces(), 0);
 }
+
+TEST(Residual, ReconstructionFadesWhereTheInternalEnergyVanishes) {
+  // A linear density field at the free-stream velocity and pressure: second order differs from
+  // first order. The same field ten times faster (internal-energy fraction far below the fade's
+  // lower bound) gives the first-order residual exactly.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig c1 = far_field_everywhere(flow::FluxScheme::VanLeer, 0.0), c2 = c1;
+  c2.order = 2;
+  flow::Residual r1(m, c1), r2(m, c2);
+  auto field = [&](double speed_factor) {
+    std::vector<flow::State> q(size_t(m.n_cells()));
+    for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+      flow::Primitive w = c1.free_stream.primitive();
+      w.rho = 1.0 + 0.3 * m.cell_centroid[c].x();
+      w.u *= speed_factor;
+      q[c] = c1.gas.conserved(w);
+    }
+    return q;
+  };
+  std::vector<flow::State> a(size_t(m.n_cells())), b(a.size());
+  for (double factor : {1.0, 10.0}) {
+    const auto q = field(factor);
+    r1.evaluate(q, {}, a);
+    r2.evaluate(q, {}, b);
+    double diff = 0;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c)
+      for (int k = 0; k < 5; ++k) diff = std::max(diff, std::abs(a[c][k] - b[c][k]));
+    if (factor == 1.0)
+      EXPECT_GT(diff, 1e-4);
+    else
+      EXPECT_LT(diff, 1e-12);  // round-off of the primitive round trip
+  }
+}

@@ -1,7 +1,11 @@
 // Validation against exact theory: a sharp cone at zero incidence at Mach 4. The surface pressure
-// coefficient on the conical surface away from the tip and the base (0.3 L <= x <= 0.8 L) against
-// the Taylor-Maccoll solution, on a sequence of meshes; required within 2% on the finest, with the
-// error decreasing under refinement.
+// coefficient on the conical surface away from the tip (0.3 L <= x <= 0.8 L) against the
+// Taylor-Maccoll solution, on a sequence of meshes; required within 2% on the finest, with the
+// error decreasing under refinement. The domain ends at an outflow plane x = 0.9 L through the
+// cone, as a semi-infinite cone's would: the conical flow is supersonic there, and behind a flat
+// base the Euler flow would have to turn further than Prandtl-Meyer allows (110 deg from the
+// surface Mach number 2.9 of the 20 deg cone), which leaves a vacuum and an unsteady wake that
+// have nothing to do with the conical flow.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -19,7 +23,7 @@ io::Case cone_case(double half_angle, const std::string& level, int order) {
   const std::string text = R"({"geometry": {"body": "cone", "cone": {"half_angle_deg": )" +
                            std::to_string(half_angle) + R"(, "length": 1.0},
       "center_of_gravity": [0.5, 0.0, 0.0]},
-    "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "wall_size": 0.02, "growth": 0.12,
+    "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "outflow_plane_x": 0.9, "wall_size": 0.02, "growth": 0.12,
              "max_size": 0.25, "farfield_facet_size": 0.25},
     "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": )" +
                            std::to_string(order) + R"(},
@@ -69,10 +73,12 @@ nlohmann::ordered_json cone(const Options& opt, double half_angle) {
     cp_last = cp;
     std::cout << "  " << std::setw(6) << level << ": " << m.n_cells() << " cells, Cp " << cp << ", error "
               << 100 * err << " %  (" << r.iterations << " it, " << r.stopped_by << ", residual down "
-              << r.residual_drop_orders << " orders, " << r.total_fallback_cells << " fallbacks)\n" << std::flush;
+              << r.residual_drop_orders << " orders; fallback " << r.total_fallback_cells << " cell-steps, vacuum "
+              << r.total_vacuum_cells << ", last at it " << r.last_fallback_iteration << ")\n" << std::flush;
     rows.push_back({{"level", level}, {"cells", m.n_cells()}, {"cp_computed", cp}, {"rel_error", err},
                     {"iterations", r.iterations}, {"stopped_by", r.stopped_by},
-                    {"residual_drop_orders", r.residual_drop_orders}});
+                    {"residual_drop_orders", r.residual_drop_orders},
+                    {"fallback_cell_steps", r.total_fallback_cells}, {"vacuum_cell_steps", r.total_vacuum_cells}});
   }
   bool decreasing = true;
   for (size_t i = 1; i < errors.size(); ++i) decreasing = decreasing && errors[i] < errors[i - 1];

@@ -7,6 +7,12 @@
 namespace ft::flow {
 
 namespace {
+// rho e / rho E from primitive (rho, u, v, w, p).
+double internal_energy_fraction(const Gas& gas, const PrimitiveArray& w) {
+  const double u2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+  return 1.0 / (1.0 + 0.5 * (gas.gamma - 1.0) * w[0] * u2 / w[4]);
+}
+
 int32_t wall_tag(const FlowConfig& c) {
   for (int32_t t = 0; t < int32_t(c.boundary.size()); ++t)
     if (c.boundary[t] == BoundaryKind::SlipWall) return t;
@@ -16,6 +22,7 @@ int32_t wall_tag(const FlowConfig& c) {
 
 Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
     : mesh_(mesh), config_(std::move(config)), q_inf_(config_.free_stream.state()),
+      eps_inf_(internal_energy_fraction(config_.gas, to_primitive(config_.gas, q_inf_))),
       face_flux_(size_t(mesh.n_faces())), owner_local_(size_t(mesh.n_faces())),
       neighbour_local_(size_t(mesh.n_faces()), -1), nodal_(mesh, wall_tag(config_)) {
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
@@ -43,25 +50,44 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
   }
 }
 
-void Residual::set_first_order_cells(const std::vector<mesh::Index>& cells) {
-  first_order_cell_.resize(size_t(mesh_.n_cells()), 0);
+void Residual::set_fallback_cells(const std::vector<mesh::Index>& cells, const std::vector<State>& base) {
+  first_order_cell_.resize(size_t(mesh_.n_cells()), kSecondOrder);
+  fallback_base_ = &base;
   for (mesh::Index c : cells) {
-    first_order_count_ += !first_order_cell_[c];
-    first_order_cell_[c] = 1;
+    if (first_order_cell_[c] == kFallback) continue;
+    first_order_count_ += first_order_cell_[c] == kSecondOrder;
+    first_order_cell_[c] = kFallback;
+    fallback_now_.push_back(c);
   }
+}
+
+void Residual::end_fallback_step() {
+  for (mesh::Index c : fallback_now_) first_order_cell_[c] = kHeld;
+  fallback_now_.clear();
+}
+
+void Residual::release_first_order_cells() {
+  std::fill(first_order_cell_.begin(), first_order_cell_.end(), kSecondOrder);
+  fallback_now_.clear();
+  first_order_count_ = 0;
 }
 
 void Residual::set_order(int order) {
   config_.order = order;
   if (order == 2) {
     cell_w_.resize(size_t(mesh_.n_cells()));
+    fade_.resize(size_t(mesh_.n_cells()));
     node_w_.resize(size_t(mesh_.n_nodes()));
   }
 }
 
 void Residual::prepare(const std::vector<State>& q) {
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) cell_w_[c] = to_primitive(config_.gas, q[c]);
+  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+    cell_w_[c] = to_primitive(config_.gas, q[c]);
+    const double e = internal_energy_fraction(config_.gas, cell_w_[c]) / eps_inf_;  // kFadeFull
+    fade_[c] = e >= kFadeFull ? 1.0 : e <= kFadeZero ? 0.0 : (e - kFadeZero) / (kFadeFull - kFadeZero);
+  }
   nodal_.evaluate(cell_w_, node_w_);
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
 }
@@ -80,9 +106,10 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   const PrimitiveArray& w1 = node_w_[t[(k + 1) & 3]];
   const PrimitiveArray& w2 = node_w_[t[(k + 2) & 3]];
   const PrimitiveArray& w3 = node_w_[t[(k + 3) & 3]];
+  const double fade = fade_[c];
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
-    const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
+    const double delta = fade * ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
     if (!config_.limiter) {
       out[v] = wc[v] + delta;
     } else if (freeze_state_ == Freeze::Frozen) {
@@ -106,11 +133,19 @@ PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
 
 bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const {
   const mesh::Index o = mesh_.face_owner[f], nb = mesh_.face_neighbour[f];
-  if (config_.order == 1 ||
-      (first_order_count_ > 0 && (first_order_cell_[o] || (nb >= 0 && first_order_cell_[nb])))) {
+  if (first_order_count_ > 0) {
+    const char kind = std::max<char>(first_order_cell_[o], nb >= 0 ? first_order_cell_[nb] : char(kSecondOrder));
+    if (kind != kSecondOrder) {
+      const std::vector<State>& base = kind == kFallback ? *fallback_base_ : q;
+      ql = base[o];
+      if (nb >= 0) qr = base[nb];
+      return config_.order == 1;
+    }
+  }
+  if (config_.order == 1) {
     ql = q[o];
     if (nb >= 0) qr = q[nb];
-    return config_.order == 1;
+    return true;
   }
   const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
   const PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);

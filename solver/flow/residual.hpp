@@ -23,6 +23,20 @@ namespace ft::flow {
 
 enum class BoundaryKind { SlipWall, FarField, Exact };
 
+// Where the internal energy is a vanishing part of the total energy the reconstruction fades to
+// first order. The indicator is the internal-energy fraction eps = rho e / rho E =
+// 1 / (1 + (gamma - 1) rho |u|^2 / (2 p)) of a cell against the free stream's; a cell's
+// increments (eq. 9) are scaled by 1 above kFadeFull eps_inf, 0 below kFadeZero eps_inf, linearly
+// between. Such cells are the strong expansions round a capsule's shoulder (Mach 10-20 at Mach 4)
+// and the near vacuum behind a base: there the pressure is a small difference of the conserved
+// variables, and second-order updates drive it negative every few steps. Switching such a cell
+// to first order only when that happens (a binary, a-posteriori switch) flips it between the
+// orders every step and stalls a steady run; keeping it first order once it fell back makes the
+// converged loads depend on the path. The fade is a continuous function of the state, so neither
+// happens. At Mach 4 (eps_inf = 0.18) it starts at Mach 6.3 and is complete at Mach 10.
+inline constexpr double kFadeFull = 0.5;
+inline constexpr double kFadeZero = 0.2;
+
 struct FlowConfig {
   Gas gas;
   FluxScheme scheme = FluxScheme::VanLeer;
@@ -56,10 +70,19 @@ class Residual {
   // Faces the last evaluate() computed at first order although the order is 2: a reconstructed
   // density or pressure that was not positive, or a cell held at first order.
   long fallback_faces() const { return fallbacks_; }
-  // Cells whose faces are all evaluated at first order from now on: the a-posteriori fallback
-  // of the time stepper (a cell whose second-order update left the admissible set). They stay
-  // first order, since a cell flipping between the orders every step stalls a steady run.
-  void set_first_order_cells(const std::vector<mesh::Index>& cells);
+  // The a-posteriori fallback of the time stepper (cells whose update left the admissible set):
+  // for the rest of the step their faces are evaluated at first order from the states in `base`
+  // (the step's start level). Each such face flux is the same for both its cells (conservative),
+  // and the cell's stage update becomes a first-order forward-Euler step from an admissible level,
+  // which split fluxes keep positive under the CFL condition.
+  void set_fallback_cells(const std::vector<mesh::Index>& cells, const std::vector<State>& base);
+  // At the end of the step the fallback cells are held at first order (with the current states)
+  // from then on: a cell let back to second order falls back again within a few steps, and one
+  // flipping between the orders every step stalls a steady run (or, in the unsteady regions of
+  // a capsule's lee side, feeds an instability).
+  void end_fallback_step();
+  // Back to second order everywhere (a new run from a given state).
+  void release_first_order_cells();
   long first_order_cells() const { return first_order_count_; }
 
   // Switch the spatial order (a steady run starts at first order).
@@ -87,13 +110,18 @@ class Residual {
   const mesh::TetMesh& mesh_;
   FlowConfig config_;
   State q_inf_;
+  double eps_inf_;  // the free stream's internal-energy fraction
   std::vector<State> face_flux_;  // F . S of each face, out of its owner
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;
   std::vector<PrimitiveArray> cell_w_, node_w_;
+  std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
-  std::vector<char> first_order_cell_;  // held at first order
+  enum : char { kSecondOrder = 0, kHeld = 1, kFallback = 2 };
+  std::vector<char> first_order_cell_;  // per cell: kSecondOrder, kHeld or kFallback
+  std::vector<mesh::Index> fallback_now_;  // the kFallback cells
+  const std::vector<State>* fallback_base_ = nullptr;  // their faces' states
   std::vector<State> source_volume_;       // S(x_i) V_i, if a source is given
   long first_order_count_ = 0;
   long fallbacks_ = 0;

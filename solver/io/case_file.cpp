@@ -73,6 +73,11 @@ void check_value(const SchemaKey& k, const J& v, const std::string& source) {
     case KeyType::OptionalString:
       if (!v.is_string() && !v.is_null()) fail(source, k.path, expected);
       break;
+    case KeyType::OptionalNumber:
+      if (v.is_null()) break;
+      if (!v.is_number()) fail(source, k.path, expected);
+      check_range(v.get<double>());
+      break;
     case KeyType::Bool:
       if (!v.is_boolean()) fail(source, k.path, expected);
       break;
@@ -155,6 +160,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.mesh.level = m["level"];
   c.mesh.size_scale = m["size_scale"];
   c.mesh.file = m["file"].is_null() ? "" : m["file"].get<std::string>();
+  if (!m["outflow_plane_x"].is_null()) c.mesh.outflow_plane_x = m["outflow_plane_x"].get<double>();
   c.mesh.farfield_radius = m["farfield_radius"];
   c.mesh.wall_size = m["wall_size"];
   c.mesh.growth = m["growth"];
@@ -174,8 +180,8 @@ Case from_resolved(const J& r, const std::string& source) {
   const J& st = r["steady"];
   c.steady.max_iterations = st["max_iterations"];
   c.steady.residual_orders = st["residual_orders"];
-  c.steady.cm_window = st["cm_window"];
-  c.steady.cm_tolerance = st["cm_tolerance"];
+  c.steady.loads_window = st["loads_window"];
+  c.steady.loads_tolerance = st["loads_tolerance"];
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];

@@ -3,6 +3,7 @@
 // into a typed Case. Every error names the file and the key.
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,7 @@ struct Case {
     std::string file;   // empty: generate
     double farfield_radius, wall_size, growth, max_size, farfield_facet_size, surface_tolerance;
     double sliver_bound_deg;
+    std::optional<double> outflow_plane_x;  // domain cut at x = this (outflow), if set
   } mesh;
   struct Flow {
     double mach, gamma, alpha_deg;
@@ -40,8 +42,8 @@ struct Case {
   struct Steady {
     long max_iterations;
     double residual_orders;
-    long cm_window;
-    double cm_tolerance;
+    long loads_window;
+    double loads_tolerance;
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;

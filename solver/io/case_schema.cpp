@@ -50,6 +50,12 @@ SchemaKey text(std::string path, std::string def, std::string doc) {
   k.doc = std::move(doc);
   return k;
 }
+SchemaKey optional_num(std::string path, double lo, double hi, std::string doc) {
+  SchemaKey k = num(std::move(path), 0.0, lo, hi, std::move(doc));
+  k.type = KeyType::OptionalNumber;
+  k.default_value = nullptr;
+  return k;
+}
 SchemaKey optional_text(std::string path, std::string doc) {
   SchemaKey k;
   k.path = std::move(path);
@@ -108,6 +114,9 @@ std::vector<SchemaKey> build() {
           "off the sphere) [D]", kExclusive),
       num("mesh.surface_tolerance", 0.0015, 1e-6, 1,
           "Largest facet-to-surface distance on the body at scale 1 [D]", kExclusive),
+      optional_num("mesh.outflow_plane_x", -1e3, 1e3,
+                   "Cut the domain at the plane x = this (body axes, [D]): a supersonic outflow "
+                   "boundary through the body, e.g. for a cone without its base and wake; null: none"),
       num("mesh.sliver_bound_deg", 15.0, 0, 30,
           "Perturbation and exudation aim for no dihedral angle below this [deg]"),
 
@@ -126,9 +135,9 @@ std::vector<SchemaKey> build() {
       integer("steady.max_iterations", 20000, 1, 100000000, "Most iterations of a steady run"),
       num("steady.residual_orders", 5.0, 0, 16,
           "A steady run stops when the density residual has fallen this many orders"),
-      integer("steady.cm_window", 500, 1, 1000000,
-              "... or when Cm has stayed within steady.cm_tolerance over this many iterations"),
-      num("steady.cm_tolerance", 1e-5, 0, 1, "Band of Cm over steady.cm_window", kExclusive),
+      integer("steady.loads_window", 500, 1, 1000000,
+              "... or when CA, CN and Cm have each stayed within steady.loads_tolerance over this many iterations"),
+      num("steady.loads_tolerance", 1e-5, 0, 1, "Band of CA, CN and Cm over steady.loads_window", kExclusive),
       integer("steady.first_order_iterations", 300, 0, 100000000,
               "A second-order steady run starts with this many first-order iterations"),
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
@@ -172,6 +181,7 @@ std::string describe_type(const SchemaKey& k) {
     case KeyType::Integer: s << "integer"; range(); break;
     case KeyType::String: s << "string"; break;
     case KeyType::OptionalString: s << "string or null"; break;
+    case KeyType::OptionalNumber: s << "number or null"; range(); break;
     case KeyType::Bool: s << "true or false"; break;
     case KeyType::Vec3: s << "array of 3 numbers"; break;
     case KeyType::Choice: {

@@ -9,7 +9,7 @@
 
 namespace ft::io {
 
-enum class KeyType { Number, Integer, String, Bool, Choice, Vec3, OptionalString };
+enum class KeyType { Number, Integer, String, Bool, Choice, Vec3, OptionalString, OptionalNumber };
 
 struct SchemaKey {
   std::string path;  // dotted: "flow.mach"

@@ -4,6 +4,7 @@
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkIntArray.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -36,7 +37,8 @@ void write(const std::string& path, vtkUnstructuredGrid* grid) {
 }  // namespace
 
 void write_volume_fields(const std::string& path, const mesh::TetMesh& m,
-                         const std::vector<flow::State>& q, const flow::FreeStream& fs) {
+                         const std::vector<flow::State>& q, const flow::FreeStream& fs,
+                         const std::vector<int32_t>* fallback_steps) {
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -61,6 +63,13 @@ void write_volume_fields(const std::string& path, const mesh::TetMesh& m,
     cp->SetValue(c, (w.p - p_inf) / q_inf);
   }
   for (auto* a : {rho.Get(), vel.Get(), p.Get(), mach.Get(), cp.Get()}) grid->GetCellData()->AddArray(a);
+  if (fallback_steps) {
+    vtkNew<vtkIntArray> fb;
+    fb->SetName("fallback_steps");
+    fb->SetNumberOfValues(nc);
+    for (vtkIdType c = 0; c < nc; ++c) fb->SetValue(c, (*fallback_steps)[c]);
+    grid->GetCellData()->AddArray(fb);
+  }
   write(path, grid);
 }
 

@@ -10,8 +10,10 @@
 
 namespace ft::io {
 
+// fallback_steps (optional): per cell, the steps in which the positivity fallback fired there.
 void write_volume_fields(const std::string& path, const mesh::TetMesh& m,
-                         const std::vector<flow::State>& q, const flow::FreeStream& fs);
+                         const std::vector<flow::State>& q, const flow::FreeStream& fs,
+                         const std::vector<int32_t>* fallback_steps = nullptr);
 // boundary_pressure[b]: pressure on boundary face n_interior_faces + b.
 void write_body_surface(const std::string& path, const mesh::TetMesh& m,
                         const std::vector<double>& boundary_pressure, const flow::FreeStream& fs);

@@ -1,8 +1,9 @@
 #pragma once
 // A steady solution at a fixed angle of attack (free stream rotated, mesh fixed): four-stage
 // Runge-Kutta with local time steps from a free-stream start, until the density residual has
-// fallen steady.residual_orders orders, or Cm has stayed within steady.cm_tolerance for
-// steady.cm_window iterations, or steady.max_iterations is reached.
+// fallen steady.residual_orders orders, or CA, CN and Cm have each stayed within
+// steady.loads_tolerance for steady.loads_window iterations (all three: on a symmetric body at
+// zero incidence Cm is zero from the start), or steady.max_iterations is reached.
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,15 +20,19 @@ struct HistoryRow {
   double ca, cn, cm;
   long first_order_cells;  // cells held at first order by the positivity fallback
   long fallback_cells;     // cells newly fallen back in this step
+  long vacuum_cells;    // cells set to the vacuum state in this step
 };
 
 struct SteadyResult {
-  std::string stopped_by;  // "residual", "cm_band", "max_iterations"
+  std::string stopped_by;  // "residual", "loads_band", "max_iterations"
   long iterations = 0;
   double residual_drop_orders = 0;
   flow::Loads loads;
   std::vector<HistoryRow> history;
   long total_fallback_cells = 0;
+  long total_vacuum_cells = 0;
+  long last_fallback_iteration = 0;
+  std::vector<int32_t> fallback_steps;  // per cell: steps in which the fallback fired there  // the last iteration in which the fallback fired (0: never)
   double seconds = 0;
 };
 

@@ -10,7 +10,32 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
     : residual_(residual),
       q0_(size_t(residual.mesh().n_cells())),
       r_(size_t(residual.mesh().n_cells())),
-      r0_(size_t(residual.mesh().n_cells())) {}
+      r0_(size_t(residual.mesh().n_cells())),
+      fallback_steps_(size_t(residual.mesh().n_cells()), 0),
+      fell_back_(size_t(residual.mesh().n_cells()), 0) {
+  const auto& fs = residual.config().free_stream;
+  const auto& gas = residual.config().gas;
+  const double rho_inf = fs.state()[0], p_inf = fs.pressure();
+  vacuum_rho_ = kVacuumDensity * rho_inf;
+  rho_floor_ = kVacuumFloor * rho_inf;
+  p_floor_ = kVacuumFloor * p_inf;
+  const double h_total = gas.gamma / (gas.gamma - 1.0) * p_inf / rho_inf + 0.5 * fs.speed() * fs.speed();
+  speed_max_ = std::sqrt(2.0 * h_total);
+}
+
+bool RungeKutta4::fix_vacuum(flow::State& q) const {
+  for (double v : q)
+    if (!std::isfinite(v)) return false;
+  if (q[0] >= vacuum_rho_) return false;
+  const auto& gas = residual_.config().gas;
+  flow::Vec3 u = flow::Vec3::Zero();
+  if (q[0] > 0.0) u = flow::Vec3(q[1], q[2], q[3]) / q[0];
+  const double speed = u.norm();
+  if (speed > speed_max_) u *= speed_max_ / speed;
+  const double p = q[0] > 0.0 ? gas.pressure(q) : 0.0;
+  q = gas.conserved({std::max(q[0], rho_floor_), u, std::max(p, p_floor_)});
+  return true;
+}
 
 namespace {
 constexpr int kFallbackPasses = 3;
@@ -60,14 +85,21 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   dt_ = dt_in;
   const std::vector<double>& dt = dt_;
   q0_ = q;
+  if (fallback_cells_ > 0) std::fill(fell_back_.begin(), fell_back_.end(), 0);
   fallback_cells_ = 0;
+  vacuum_cells_ = 0;
   for (int k = 0; k < 4; ++k) {
     q_in_ = q;
     update(q, dt, kStageCoefficients[k]);
     std::vector<mesh::Index> bad = bad_cells(q);
     for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
-      fallback_cells_ += long(bad.size());
-      residual_.set_first_order_cells(bad);
+      for (mesh::Index c : bad)
+        if (!fell_back_[c]) {
+          fell_back_[c] = 1;
+          ++fallback_steps_[c];
+          ++fallback_cells_;
+        }
+      residual_.set_fallback_cells(bad, q0_);
       update(q, dt, kStageCoefficients[k]);
       bad = bad_cells(q);
     }
@@ -83,13 +115,25 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       }
       bad.swap(still);
     }
+    if (!bad.empty()) {
+      std::vector<mesh::Index> still;
+      for (mesh::Index c : bad) {
+        if (fix_vacuum(q[c]))
+          ++vacuum_cells_;
+        else
+          still.push_back(c);
+      }
+      bad.swap(still);
+    }
     if (k == 0) r0_ = r_;  // after the fallbacks: the residual the stage actually used
     if (!bad.empty()) {
+      residual_.end_fallback_step();
       const std::vector<flow::State> failed = q;
       q = q0_;  // the last good level
       fail(failed, bad.front(), iteration, k);
     }
   }
+  residual_.end_fallback_step();
 }
 
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,

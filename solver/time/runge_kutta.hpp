@@ -6,13 +6,25 @@
 // (time-accurate runs) or each cell's own (local time stepping for steady runs).
 //
 // A-posteriori positivity fallback: if a stage leaves a cell with non-positive density or
-// pressure, the stage is redone with first-order fluxes on the faces of those cells (first order
-// with split fluxes keeps states positive under the CFL condition), up to kFallbackPasses times;
-// the cells stay first order from then on (a cell flipping between the orders every step stalls
-// a steady run). The JST stages are not convex
-// combinations of forward-Euler steps, so that alone does not guarantee positivity; with local
-// time steps (steady runs, where each cell's step is free) the step of a cell that is still bad
-// is then halved, up to kHalvings times. Only if that fails does the step stop, naming the cell.
+// pressure, the stage is redone with the faces of those cells evaluated at first order from the
+// step's start level Q^n, up to kFallbackPasses times (a neighbour the changed fluxes push out
+// of the set joins it). Such a cell's stage update is then a forward-Euler first-order step from
+// an admissible state, which split fluxes keep positive under the CFL condition (the plain JST
+// stage Q^n - a dt R(Q^(k-1)) is no convex combination of such steps, so it is not), and each
+// fallback face carries one flux for both its cells (conservative). From the next step on such a
+// cell is held at first order (flow::Residual::end_fallback_step says why). The reconstruction's
+// fade (flow::kFadeFull) keeps these cells few. With local time steps (steady runs, where each cell's step is free) the step of a cell that
+// is still bad is then halved, up to kHalvings times.
+//
+// Vacuum: where Euler flow turns further than Prandtl-Meyer allows (behind a flat base, behind a
+// capsule's shoulder at some angles) a vacuum forms. The density there decays without bound and,
+// on the isentropic expansion (p ~ rho^gamma), the internal energy becomes a vanishing part of
+// E = e + |u|^2/2, so truncation errors of any size drive the pressure negative. A cell still
+// non-physical after the fallbacks whose density is below kVacuumDensity times the free stream's
+// is a vacuum cell: its density and pressure are raised to kVacuumFloor times the free stream's
+// where they are below, and its speed is capped at sqrt(2 H_inf), the largest speed an adiabatic
+// flow from the free stream can reach. Each such fix is counted (vacuum_cells()); any other
+// non-physical state stops the step, naming the cell.
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -23,6 +35,8 @@
 namespace ft::timestep {
 
 inline constexpr std::array<double, 4> kStageCoefficients{0.25, 1.0 / 3.0, 0.5, 1.0};
+inline constexpr double kVacuumDensity = 1e-4;  // relative to the free stream
+inline constexpr double kVacuumFloor = 1e-8;    // relative to the free stream
 
 // A state left the admissible set (rho, p > 0, finite): names the cell, its position and when.
 class NonPhysicalState : public std::runtime_error {
@@ -42,6 +56,10 @@ class RungeKutta4 {
   const std::vector<flow::State>& first_stage_residual() const { return r0_; }
   // Cells the last step newly had to compute at first order (a-posteriori fallback).
   long fallback_cells() const { return fallback_cells_; }
+  // Per cell, the steps in which the fallback (or the vacuum fix) fired there.
+  const std::vector<int32_t>& fallback_steps() const { return fallback_steps_; }
+  // Cells the last step set to the vacuum state.
+  long vacuum_cells() const { return vacuum_cells_; }
 
  private:
   // Cells of q outside the admissible set.
@@ -52,7 +70,13 @@ class RungeKutta4 {
   flow::Residual& residual_;
   std::vector<flow::State> q0_, q_in_, r_, r0_;
   std::vector<double> dt_;
+  // The vacuum fix (see above): true if q was a vacuum cell (and is now fixed).
+  bool fix_vacuum(flow::State& q) const;
+  double vacuum_rho_, rho_floor_, p_floor_, speed_max_;
+  std::vector<int32_t> fallback_steps_;
+  std::vector<char> fell_back_;  // in this step
   long fallback_cells_ = 0;
+  long vacuum_cells_ = 0;
 };
 
 // dt_i = cfl V_i / lambda_i (local), or the minimum over cells of it (global).
