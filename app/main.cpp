@@ -123,6 +123,9 @@ int main(int argc, char** argv) {
                                             "and the trim angle where Cm crosses zero");
   add_case_args(sweep, sweep_args);
   sweep->add_option("--alpha", sweep_alpha, "Angles A0:dA:A1 in degrees, e.g. 0:5:40")->required();
+  bool sweep_impulsive = false;
+  sweep->add_flag("--impulsive", sweep_impulsive,
+                  "Start every angle from the free stream (default: from the previous angle's solution)");
 
   std::string bench_level = "medium";
   int bench_threads = 2, bench_repeats = 40;
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
       const ft::io::Case c = load(sweep_args);
       const std::string dir = out_dir(sweep_args, c);
       const auto step = ft::app::run_mesh_step(c, dir, true);
-      const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir);
+      const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir, sweep_impulsive);
       if (sweep_args.json) std::cout << result.dump() << "\n";
       return 0;
     }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "run/steady.hpp"
+#include "time/runge_kutta.hpp"
 
 namespace ft::app {
 
@@ -24,44 +25,64 @@ std::vector<double> parse_alpha_range(const std::string& spec) {
 }
 
 nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m,
-                                 const std::vector<double>& alphas, const std::string& dir) {
+                                 const std::vector<double>& alphas, const std::string& dir, bool impulsive) {
   nlohmann::ordered_json out{{"case", c.source}, {"cells", m.n_cells()}, {"flux", c.flow.flux},
-                             {"order", c.flow.order}};
+                             {"order", c.flow.order}, {"start", impulsive ? "impulsive" : "previous angle"}};
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   std::vector<flow::State> q;
-  std::vector<double> cm;
+  std::vector<double> cm, ok_alphas;
   double seconds = 0;
   long iterations = 0;
+  bool all_converged = true;
   std::ofstream csv(dir + "/sweep.csv");
-  csv << "alpha_deg,ca,cn,cm,cl,cd,iterations,stopped_by,residual_drop_orders\n" << std::setprecision(12);
+  csv << "alpha_deg,ca,cn,cm,cl,cd,iterations,stopped_by,residual_drop_orders,seconds,"
+         "first_order_cells,fallback_cell_steps,vacuum_fixes\n" << std::setprecision(12);
   for (double alpha : alphas) {
     io::Case ca = c;
     ca.flow.alpha_deg = alpha;
     flow::Residual residual(m, run::flow_config_from_case(ca));
-    if (q.empty()) q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
-    const run::SteadyResult r = run::solve_steady(residual, q, ca);
+    if (q.empty() || impulsive) q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
+    run::SteadyResult r;
+    try {
+      r = run::solve_steady(residual, q, ca);
+    } catch (const timestep::NonPhysicalState& e) {
+      all_converged = false;
+      std::cout << "  alpha " << std::setw(6) << alpha << "  FAILED: " << e.what() << "\n" << std::flush;
+      table.push_back({{"alpha_deg", alpha}, {"stopped_by", "failed"}, {"reason", e.what()}});
+      csv << alpha << ",,,,,,,failed,,,,,\n" << std::flush;
+      q.clear();  // the next angle starts from the free stream
+      continue;
+    }
+    all_converged = all_converged && r.stopped_by != "max_iterations";
+    ok_alphas.push_back(alpha);
     seconds += r.seconds;
     iterations += r.iterations;
     cm.push_back(r.loads.cm);
     std::cout << "  alpha " << std::setw(6) << alpha << "  Cm " << std::setw(12) << r.loads.cm << "  CA "
               << r.loads.ca << "  CN " << r.loads.cn << "  (" << r.iterations << " it, " << r.stopped_by
               << ", residual down " << std::setprecision(3) << r.residual_drop_orders << std::setprecision(6)
-              << " orders)\n" << std::flush;
+              << " orders, " << r.seconds << " s; " << residual.first_order_cells() << " cells held first order, "
+              << r.total_vacuum_cells << " vacuum fixes)\n" << std::flush;
     table.push_back({{"alpha_deg", alpha}, {"cm", r.loads.cm}, {"ca", r.loads.ca}, {"cn", r.loads.cn},
                      {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"iterations", r.iterations},
-                     {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders}});
+                     {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
+                     {"seconds", r.seconds}, {"first_order_cells", residual.first_order_cells()},
+                     {"fallback_cell_steps", r.total_fallback_cells}, {"vacuum_fixes", r.total_vacuum_cells}});
     csv << alpha << "," << r.loads.ca << "," << r.loads.cn << "," << r.loads.cm << "," << r.loads.cl << ","
-        << r.loads.cd << "," << r.iterations << "," << r.stopped_by << "," << r.residual_drop_orders << "\n";
+        << r.loads.cd << "," << r.iterations << "," << r.stopped_by << "," << r.residual_drop_orders << ","
+        << r.seconds << "," << residual.first_order_cells() << "," << r.total_fallback_cells << ","
+        << r.total_vacuum_cells << "\n" << std::flush;
   }
   out["table"] = table;
   // Stable trims: Cm goes from positive to negative as alpha grows.
   nlohmann::ordered_json trims = nlohmann::ordered_json::array();
-  for (size_t i = 1; i < alphas.size(); ++i)
+  for (size_t i = 1; i < ok_alphas.size(); ++i)
     if (cm[i - 1] > 0 && cm[i] <= 0)
-      trims.push_back(alphas[i - 1] + (alphas[i] - alphas[i - 1]) * cm[i - 1] / (cm[i - 1] - cm[i]));
+      trims.push_back(ok_alphas[i - 1] + (ok_alphas[i] - ok_alphas[i - 1]) * cm[i - 1] / (cm[i - 1] - cm[i]));
   out["interpolation"] = "linear between the two angles that bracket a + to - change of Cm";
   out["stable_trims_deg"] = trims;
   out["alpha_trim_deg"] = trims.empty() ? nlohmann::ordered_json(nullptr) : trims[0];
+  out["all_converged"] = all_converged;
   out["iterations"] = iterations;
   out["seconds"] = seconds;
   std::ofstream(dir + "/sweep_summary.json") << out.dump(2) << "\n";

@@ -31,6 +31,12 @@ double Sizing::at_distance(double d) const {
   return scale * std::min(max_size, wall_size + growth * std::max(0.0, d));
 }
 
+double Sizing::at(const Eigen::Vector3d& p, double d) const {
+  const double h = at_distance(d);
+  if (refine_radius > 0 && (p - refine_centre).norm() < refine_radius) return std::min(h, scale * refine_size);
+  return h;
+}
+
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
@@ -74,7 +80,7 @@ struct EdgeSizeField {
   const geom::AxisymmetricBody* body;
   const Sizing* sizing;
   K::FT operator()(const Point& p, const int, const Domain::Index&) const {
-    return sizing->at_distance(body->signed_distance(vec(p)));
+    return sizing->at(vec(p), body->signed_distance(vec(p)));
   }
 };
 // Facets: the body's size, and on the far field a smaller one than the cells there, so that the

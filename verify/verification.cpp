@@ -4,13 +4,14 @@
 
 namespace ft::verify {
 
-std::vector<std::string> names() { return {"mms", "cone15", "cone20", "freestream-fixed"}; }
+std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
   if (name == "mms") return mms(opt);
   if (name == "cone15") return cone(opt, 15.0);
   if (name == "cone20") return cone(opt, 20.0);
+  if (name == "sphere") return sphere(opt);
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");

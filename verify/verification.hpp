@@ -21,5 +21,6 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt);
 nlohmann::ordered_json freestream_fixed(const Options& opt);
 nlohmann::ordered_json mms(const Options& opt);
 nlohmann::ordered_json cone(const Options& opt, double half_angle_deg);
+nlohmann::ordered_json sphere(const Options& opt);
 
 }  // namespace ft::verify

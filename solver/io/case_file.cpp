@@ -160,6 +160,9 @@ Case from_resolved(const J& r, const std::string& source) {
   c.mesh.level = m["level"];
   c.mesh.size_scale = m["size_scale"];
   c.mesh.file = m["file"].is_null() ? "" : m["file"].get<std::string>();
+  c.mesh.refine_centre = vec3(m["refine_centre"]);
+  c.mesh.refine_radius = m["refine_radius"];
+  c.mesh.refine_size = m["refine_size"];
   if (!m["outflow_plane_x"].is_null()) c.mesh.outflow_plane_x = m["outflow_plane_x"].get<double>();
   c.mesh.farfield_radius = m["farfield_radius"];
   c.mesh.wall_size = m["wall_size"];

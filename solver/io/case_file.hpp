@@ -32,6 +32,8 @@ struct Case {
     double farfield_radius, wall_size, growth, max_size, farfield_facet_size, surface_tolerance;
     double sliver_bound_deg;
     std::optional<double> outflow_plane_x;  // domain cut at x = this (outflow), if set
+    Eigen::Vector3d refine_centre;
+    double refine_radius, refine_size;
   } mesh;
   struct Flow {
     double mach, gamma, alpha_deg;

@@ -114,6 +114,9 @@ std::vector<SchemaKey> build() {
           "off the sphere) [D]", kExclusive),
       num("mesh.surface_tolerance", 0.0015, 1e-6, 1,
           "Largest facet-to-surface distance on the body at scale 1 [D]", kExclusive),
+      vec3("mesh.refine_centre", J::array({0.0, 0.0, 0.0}), "Centre of a ball of local refinement [D]"),
+      num("mesh.refine_radius", 0.0, 0, 100, "Radius of the refinement ball (0: none) [D]"),
+      num("mesh.refine_size", 0.01, 1e-4, 10, "Mesh size inside the refinement ball at scale 1 [D]", kExclusive),
       optional_num("mesh.outflow_plane_x", -1e3, 1e3,
                    "Cut the domain at the plane x = this (body axes, [D]): a supersonic outflow "
                    "boundary through the body, e.g. for a cone without its base and wake; null: none"),
