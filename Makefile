@@ -2,7 +2,8 @@
 #   make run     install what is missing, build, mesh the reference capsule and run the main job
 #   make test    build and run the test suite (ctest)
 #   make verify  the verification studies (mesh levels, MMS order of accuracy, free-stream
-#                preservation, benchmark), written under reports/verify/
+#                preservation, cones, sphere, benchmark, robustness sweep), written under
+#                reports/verify/, with a pass/fail table at the end (exit 1 if a check failed)
 #   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
 #                mesher, command-line and verification ones (minutes each in Debug)
 BUILD      ?= build
@@ -49,7 +50,11 @@ verify: build
 	$(BUILD)/bin/freetrim verify freestream-fixed --json | tee reports/verify/freestream_fixed.log
 	$(BUILD)/bin/freetrim verify cone15 --json | tee reports/verify/cone15.log
 	$(BUILD)/bin/freetrim verify cone20 --json | tee reports/verify/cone20.log
+	$(BUILD)/bin/freetrim verify sphere --json | tee reports/verify/sphere.log
 	$(BUILD)/bin/freetrim bench --json | tee reports/verify/bench.log
+	$(BUILD)/bin/freetrim sweep cases/capsule_robustness_coarse.json --alpha 0:5:40 --impulsive --json \
+	  --out reports/verify/robustness | tee reports/verify/robustness.log
+	python3 verify/summarize.py reports/verify
 
 debug:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \

@@ -33,6 +33,8 @@ add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --re
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
 add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800)
+add_test(NAME verify_cone20_coarse COMMAND freetrim verify cone20 --level coarse --steps 1000)
 
-set_tests_properties(cli verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse bench_smoke
+set_tests_properties(cli verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse
+                     verify_cone20_coarse bench_smoke
                      PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")

@@ -29,7 +29,7 @@ io::Case sphere_case(const std::string& level) {
       "center_of_gravity": [0.5, 0.0, 0.0]},
     "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "outflow_plane_x": 0.75,
              "wall_size": 0.02, "growth": 0.15, "max_size": 0.25, "farfield_facet_size": 0.25,
-             "refine_centre": [-0.06, 0.0, 0.0], "refine_radius": 0.16, "refine_size": 0.006},
+             "refine_centre": [-0.09, 0.0, 0.0], "refine_radius": 0.07, "refine_size": 0.006},
     "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": 2},
     "steady": {"max_iterations": 4000, "residual_orders": 4}})";
   return io::parse_case(text, "sphere_" + level + ".json");
