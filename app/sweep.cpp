@@ -31,6 +31,7 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m,
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   std::vector<flow::State> q;
   std::vector<double> cm, ok_alphas;
+  std::vector<size_t> ok_index;  // position in alphas (a trim is only looked for between neighbours)
   double seconds = 0;
   long iterations = 0;
   bool all_converged = true;
@@ -55,6 +56,7 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m,
     }
     all_converged = all_converged && r.stopped_by != "max_iterations";
     ok_alphas.push_back(alpha);
+    ok_index.push_back(table.size());
     seconds += r.seconds;
     iterations += r.iterations;
     cm.push_back(r.loads.cm);
@@ -77,7 +79,7 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m,
   // Stable trims: Cm goes from positive to negative as alpha grows.
   nlohmann::ordered_json trims = nlohmann::ordered_json::array();
   for (size_t i = 1; i < ok_alphas.size(); ++i)
-    if (cm[i - 1] > 0 && cm[i] <= 0)
+    if (ok_index[i] == ok_index[i - 1] + 1 && cm[i - 1] > 0 && cm[i] <= 0)
       trims.push_back(ok_alphas[i - 1] + (ok_alphas[i] - ok_alphas[i - 1]) * cm[i - 1] / (cm[i - 1] - cm[i]));
   out["interpolation"] = "linear between the two angles that bracket a + to - change of Cm";
   out["stable_trims_deg"] = trims;

@@ -27,7 +27,7 @@ io::Case cone_case(double half_angle, const std::string& level, int order) {
              "max_size": 0.25, "farfield_facet_size": 0.25},
     "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": )" +
                            std::to_string(order) + R"(},
-    "steady": {"max_iterations": 3000, "residual_orders": 4}})";
+    "steady": {"max_iterations": 3000, "residual_orders": 4, "cm_window": 1000000}})";
   return io::parse_case(text, "cone" + std::to_string(int(half_angle)) + "_" + level + ".json");
 }
 }  // namespace

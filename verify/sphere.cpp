@@ -29,9 +29,9 @@ io::Case sphere_case(const std::string& level) {
       "center_of_gravity": [0.5, 0.0, 0.0]},
     "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "outflow_plane_x": 0.75,
              "wall_size": 0.02, "growth": 0.15, "max_size": 0.25, "farfield_facet_size": 0.25,
-             "refine_centre": [-0.09, 0.0, 0.0], "refine_radius": 0.07, "refine_size": 0.006},
+             "refine_centre": [-0.06, 0.0, 0.0], "refine_radius": 0.16, "refine_size": 0.006},
     "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": 2},
-    "steady": {"max_iterations": 4000, "residual_orders": 4}})";
+    "steady": {"max_iterations": 4000, "residual_orders": 4, "cm_window": 1000000}})";
   return io::parse_case(text, "sphere_" + level + ".json");
 }
 
@@ -93,8 +93,9 @@ nlohmann::ordered_json sphere(const Options& opt) {
   const double billig = 0.143 * std::exp(3.24 / m2);
   const double rho_shock = (g + 1) * m2 / ((g - 1) * m2 + 2);  // normal shock, rho_inf = 1
   const double rho_mid = 0.5 * (1.0 + rho_shock);
-  const std::vector<std::string> levels =
-      opt.level.empty() ? std::vector<std::string>{"coarse", "medium"} : std::vector<std::string>{opt.level};
+  // One level by default: the refinement ball makes even the coarse mesh 211k cells (7 minutes
+  // on two cores), and its result is what the 5% threshold refers to.
+  const std::vector<std::string> levels{opt.level.empty() ? "coarse" : opt.level};
   std::cout << "sphere: bow-shock stand-off at Mach 4, zero incidence\n"
             << "  Billig: Delta / R = 0.143 exp(3.24 / M^2) = " << billig << "; shock at density " << rho_mid
             << " (half way to the normal-shock value " << rho_shock << ")\n";

@@ -39,7 +39,8 @@ def main(folder):
             detail = f"trim {r.get('alpha_trim_deg')} deg, {len(r['table'])} angles"
         else:
             passed = bool(r.get("passed"))
-            detail = ", ".join(f"{k} {r[k]:.6g}" for k in FIGURES.get(r.get("name", ""), []) if k in r)
+            detail = ", ".join(f"{k} {r[k]:.6g}" if isinstance(r[k], (int, float)) else f"{k} {r[k]}"
+                               for k in FIGURES.get(r.get("name", ""), []) if k in r)
         failed += not passed
         print(f"{log.stem:18s} {'passed' if passed else 'FAILED'}  {detail}")
     return 1 if failed else 0

@@ -85,7 +85,7 @@ void Residual::prepare(const std::vector<State>& q) {
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     cell_w_[c] = to_primitive(config_.gas, q[c]);
-    const double e = internal_energy_fraction(config_.gas, cell_w_[c]) / eps_inf_;  // kFadeFull
+    const double e = internal_energy_fraction(config_.gas, cell_w_[c]) / eps_inf_;
     fade_[c] = e >= kFadeFull ? 1.0 : e <= kFadeZero ? 0.0 : (e - kFadeZero) / (kFadeFull - kFadeZero);
   }
   nodal_.evaluate(cell_w_, node_w_);
@@ -109,14 +109,14 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   const double fade = fade_[c];
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
-    const double delta = fade * ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
+    const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
     if (!config_.limiter) {
-      out[v] = wc[v] + delta;
+      out[v] = wc[v] + fade * delta;
     } else if (freeze_state_ == Freeze::Frozen) {
-      out[v] = wc[v] + double(phi_[2 * size_t(f) + side][v]) * delta;
+      out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta;
     } else {
       const double limited = minmod(delta, w_other[v] - wc[v]);  // eqs. (10)-(12)
-      out[v] = wc[v] + limited;
+      out[v] = wc[v] + fade * limited;
       if (freeze_state_ == Freeze::Recording)
         phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;
     }

@@ -29,11 +29,13 @@ enum class BoundaryKind { SlipWall, FarField, Exact };
 // increments (eq. 9) are scaled by 1 above kFadeFull eps_inf, 0 below kFadeZero eps_inf, linearly
 // between. Such cells are the strong expansions round a capsule's shoulder (Mach 10-20 at Mach 4)
 // and the near vacuum behind a base: there the pressure is a small difference of the conserved
-// variables, and second-order updates drive it negative every few steps. Switching such a cell
-// to first order only when that happens (a binary, a-posteriori switch) flips it between the
-// orders every step and stalls a steady run; keeping it first order once it fell back makes the
-// converged loads depend on the path. The fade is a continuous function of the state, so neither
-// happens. At Mach 4 (eps_inf = 0.18) it starts at Mach 6.3 and is complete at Mach 10.
+// variables, and second-order updates drive it negative every few steps. The a-posteriori
+// fallback alone (which holds such cells at first order once they fell back) then holds about
+// 1,000 cells of the coarse capsule, and which ones depends on the path; with the fade, which is
+// a continuous function of the state, tens. The limiter acts on the unfaded increment and the
+// fade scales the result, so a frozen limiter (phi) stays valid as the fade changes. The
+// threshold is relative to the free stream: at Mach 4 (eps_inf = 0.18) the fade starts at
+// Mach 6.0 and is complete at Mach 9.7.
 inline constexpr double kFadeFull = 0.5;
 inline constexpr double kFadeZero = 0.2;
 

@@ -183,8 +183,8 @@ Case from_resolved(const J& r, const std::string& source) {
   const J& st = r["steady"];
   c.steady.max_iterations = st["max_iterations"];
   c.steady.residual_orders = st["residual_orders"];
-  c.steady.loads_window = st["loads_window"];
-  c.steady.loads_tolerance = st["loads_tolerance"];
+  c.steady.cm_window = st["cm_window"];
+  c.steady.cm_tolerance = st["cm_tolerance"];
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];

@@ -44,8 +44,8 @@ struct Case {
   struct Steady {
     long max_iterations;
     double residual_orders;
-    long loads_window;
-    double loads_tolerance;
+    long cm_window;
+    double cm_tolerance;
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;

@@ -39,7 +39,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   const auto& fs = residual.config().free_stream;
   timestep::RungeKutta4 rk(residual);
   std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
-  std::array<std::deque<double>, 3> loads_window;  // CA, CN, Cm
+  std::deque<double> cm_window;
   SteadyResult out;
   double r_first = 0;
   const int order = residual.config().order;
@@ -56,15 +56,10 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
     out.iterations = it + 1;
     out.residual_drop_orders = r > 0 ? std::log10(r_first / r) : (r == 0 ? 16.0 : 0.0);  // NaN: none
-    const std::array<double, 3> loads{out.loads.ca, out.loads.cn, out.loads.cm};
-    bool in_band = true;
-    for (int k = 0; k < 3; ++k) {
-      auto& w = loads_window[k];
-      w.push_back(loads[k]);
-      if (long(w.size()) > c.steady.loads_window) w.pop_front();
-      const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
-      in_band = in_band && long(w.size()) == c.steady.loads_window && *hi - *lo <= c.steady.loads_tolerance;
-    }
+    cm_window.push_back(out.loads.cm);
+    if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
+    const auto [lo, hi] = std::minmax_element(cm_window.begin(), cm_window.end());
+    const bool in_band = long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm, residual.first_order_cells(),
                          rk.fallback_cells(), rk.vacuum_cells()};
     out.total_fallback_cells += rk.fallback_cells();
@@ -72,13 +67,13 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (rk.fallback_cells() + rk.vacuum_cells() > 0) out.last_fallback_iteration = it + 1;
     const bool second_order_now = residual.config().order == order;
     const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
-    const bool last_by_loads = second_order_now && in_band;
-    if (it % c.steady.history_every == 0 || last_by_residual || last_by_loads) {
+    const bool last_by_cm = second_order_now && in_band;
+    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm) {
       out.history.push_back(row);
       if (progress) progress(row);
     }
     if (last_by_residual) { out.stopped_by = "residual"; break; }
-    if (last_by_loads) { out.stopped_by = "loads_band"; break; }
+    if (last_by_cm) { out.stopped_by = "cm_band"; break; }
   }
   if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
   out.fallback_steps = rk.fallback_steps();

@@ -118,7 +118,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     if (!bad.empty()) {
       std::vector<mesh::Index> still;
       for (mesh::Index c : bad) {
-        if (fix_vacuum(q[c]))
+        if (q0_[c][0] < vacuum_rho_ && fix_vacuum(q[c]))  // near vacuum already at the step's start
           ++vacuum_cells_;
         else
           still.push_back(c);

@@ -20,8 +20,9 @@
 // capsule's shoulder at some angles) a vacuum forms. The density there decays without bound and,
 // on the isentropic expansion (p ~ rho^gamma), the internal energy becomes a vanishing part of
 // E = e + |u|^2/2, so truncation errors of any size drive the pressure negative. A cell still
-// non-physical after the fallbacks whose density is below kVacuumDensity times the free stream's
-// is a vacuum cell: its density and pressure are raised to kVacuumFloor times the free stream's
+// non-physical after the fallbacks whose density is below kVacuumDensity times the free stream's,
+// at the step's start and now, is a vacuum cell (a cell that jumps there from a dense state is
+// an instability and stops the run): its density and pressure are raised to kVacuumFloor times the free stream's
 // where they are below, and its speed is capped at sqrt(2 H_inf), the largest speed an adiabatic
 // flow from the free stream can reach. Each such fix is counted (vacuum_cells()); any other
 // non-physical state stops the step, naming the cell.
