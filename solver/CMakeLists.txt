@@ -12,6 +12,8 @@ add_library(ft_core
   flow/reconstruction.cpp
   flow/loads.cpp
   time/runge_kutta.cpp
+  motion/spring_analogy.cpp
+  motion/ale_geometry.cpp
   run/steady.cpp
 )
 target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,7 +6,7 @@
 namespace ft::flow {
 
 NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights)
-    : mesh_(m), weight_(m.node_cells.size()) {
+    : mesh_(m), weight_(m.node_cells.size()), wall_tag_(wall_tag) {
   auto inverse_distance = [&](mesh::Index k0, mesh::Index k1, mesh::Index n) {
     for (mesh::Index k = k0; k < k1; ++k) weight_[k] = 1.0 / (m.cell_centroid[m.node_cells[k]] - m.x[n]).norm();
   };
@@ -56,6 +56,19 @@ NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights wei
     }
 }
 
+void NodalAverage::update_wall(const std::vector<Vec3>& node_velocity) {
+  const mesh::TetMesh& m = mesh_;
+  std::vector<Vec3> normal(size_t(m.n_nodes()), Vec3::Zero());
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
+    if (m.boundary_tag[f - m.n_interior_faces] == wall_tag_)
+      for (mesh::Index n : m.face_nodes[f]) normal[n] += m.face_area[f];
+  wall_velocity_.resize(wall_node_.size());
+  for (size_t i = 0; i < wall_node_.size(); ++i) {
+    wall_normal_[i] = normal[wall_node_[i]].normalized();
+    wall_velocity_[i] = node_velocity[wall_node_[i]];
+  }
+}
+
 void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell,
                             std::vector<PrimitiveArray>& node) const {
   const mesh::TetMesh& m = mesh_;
@@ -68,12 +81,13 @@ void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell,
     }
     node[n] = s;
   }
-  // Slip wall (fixed mesh): no velocity through the wall at its nodes.
+  // Slip wall: no velocity through the wall at its nodes, relative to the wall if it moves.
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < wall_node_.size(); ++i) {
     PrimitiveArray& w = node[wall_node_[i]];
     const Vec3& nw = wall_normal_[i];
-    const double un = w[1] * nw.x() + w[2] * nw.y() + w[3] * nw.z();
+    double un = w[1] * nw.x() + w[2] * nw.y() + w[3] * nw.z();
+    if (!wall_velocity_.empty()) un -= wall_velocity_[i].dot(nw);
     w[1] -= un * nw.x();
     w[2] -= un * nw.y();
     w[3] -= un * nw.z();

@@ -47,6 +47,9 @@ class NodalAverage {
   NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights = Weights::PseudoLaplacian);
   // Nodes whose pseudo-Laplacian weights had to be clipped (not exact for linear fields there).
   long clipped_nodes() const { return clipped_nodes_; }
+  // Moving wall: normals from the mesh's current geometry and the wall nodes' velocities (the
+  // nodal velocity is then made tangent relative to the wall: (u - x_t) . n = 0).
+  void update_wall(const std::vector<Vec3>& node_velocity);
   // Nodal primitive values from the cells' ones.
   void evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node) const;
 
@@ -55,6 +58,8 @@ class NodalAverage {
   std::vector<double> weight_;        // aligned with mesh.node_cells
   std::vector<mesh::Index> wall_node_;
   std::vector<Vec3> wall_normal_;     // unit, per wall node
+  std::vector<Vec3> wall_velocity_;   // per wall node (empty: fixed wall)
+  int32_t wall_tag_;
   long clipped_nodes_ = 0;
 };
 

@@ -87,6 +87,10 @@ class Residual {
   void release_first_order_cells();
   long first_order_cells() const { return first_order_count_; }
 
+  // Moving mesh: the wall nodes' velocities (and the mesh's current geometry) for the slip wall.
+  void set_wall_motion(const std::vector<Vec3>* node_velocity) {
+    if (node_velocity) nodal_.update_wall(*node_velocity);
+  }
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
   // Limiter freezing for steady runs: the next evaluate() records, per face side and variable,

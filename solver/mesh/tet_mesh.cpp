@@ -285,11 +285,13 @@ void TetMesh::update_geometry() {
   cell_centroid.resize(nc);
   face_area.resize(nf);
   face_centroid.resize(nf);
+#pragma omp parallel for schedule(static)
   for (Index c = 0; c < nc; ++c) {
     const auto& t = cell_nodes[c];
     volume[c] = tet_signed_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
     cell_centroid[c] = 0.25 * (x[t[0]] + x[t[1]] + x[t[2]] + x[t[3]]);
   }
+#pragma omp parallel for schedule(static)
   for (Index f = 0; f < nf; ++f) {
     const Vec3 &a = x[face_nodes[f][0]], &b = x[face_nodes[f][1]], &c = x[face_nodes[f][2]];
     face_area[f] = 0.5 * (b - a).cross(c - a);

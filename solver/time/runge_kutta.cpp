@@ -70,13 +70,25 @@ void RungeKutta4::fail(const std::vector<flow::State>& q, mesh::Index bad, long 
   throw NonPhysicalState(s.str(), bad);
 }
 
+void RungeKutta4::set_moving_mesh(motion::AleGeometry* ale, StagePositions positions) {
+  ale_ = ale;
+  positions_ = std::move(positions);
+}
+
+namespace {
+const std::vector<double> kNoFaceSpeed;
+}
+
 void RungeKutta4::update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha) {
   const auto& m = residual_.mesh();
-  residual_.evaluate(q_in_, {}, r_);
+  residual_.evaluate(q_in_, ale_ ? ale_->face_speed() : kNoFaceSpeed, r_);
+  // V^k Q^k = V^n Q^n - alpha dt R (eq. 6); on a fixed mesh V^k = V^n.
+  const std::vector<double>& vn = ale_ ? ale_->volume_start() : m.volume;
+  const std::vector<double>& vk = ale_ ? ale_->volume_stage() : m.volume;
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
-    const double s = alpha * dt[c] / m.volume[c];
-    for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
+    const double s = alpha * dt[c];
+    for (int v = 0; v < 5; ++v) q[c][v] = (vn[c] * q0_[c][v] - s * r_[c][v]) / vk[c];
   }
 }
 
@@ -88,8 +100,14 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   if (fallback_cells_ > 0) std::fill(fell_back_.begin(), fell_back_.end(), 0);
   fallback_cells_ = 0;
   vacuum_cells_ = 0;
+  if (ale_) ale_->begin_step();
   for (int k = 0; k < 4; ++k) {
     q_in_ = q;
+    if (ale_) {
+      positions_(k, kStageCoefficients[k], x_stage_);
+      ale_->to_stage(x_stage_, kStageCoefficients[k], dt[0]);
+      residual_.set_wall_motion(&ale_->node_velocity());
+    }
     update(q, dt, kStageCoefficients[k]);
     std::vector<mesh::Index> bad = bad_cells(q);
     for (int pass = 0; !bad.empty() && pass < kFallbackPasses; ++pass) {
@@ -105,11 +123,11 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     }
     // Halving a cell's step needs no new residual: redo only those cells' updates.
     const auto& m = residual_.mesh();
-    for (int halving = 0; local_steps && !bad.empty() && halving < kHalvings; ++halving) {
+    for (int halving = 0; local_steps && !ale_ && !bad.empty() && halving < kHalvings; ++halving) {
       std::vector<mesh::Index> still;
       for (mesh::Index c : bad) {
         dt_[c] *= 0.5;
-        const double s = kStageCoefficients[k] * dt_[c] / m.volume[c];
+        const double s = kStageCoefficients[k] * dt_[c] / m.volume[c];  // local steps: fixed mesh
         for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
         if (!admissible(residual_.config().gas, q[c])) still.push_back(c);
       }
@@ -130,6 +148,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       residual_.end_fallback_step();
       const std::vector<flow::State> failed = q;
       q = q0_;  // the last good level
+      if (ale_) ale_->restore_start();  // and its mesh
       fail(failed, bad.front(), iteration, k);
     }
   }

@@ -27,11 +27,13 @@
 // flow from the free stream can reach. Each such fix is counted (vacuum_cells()); any other
 // non-physical state stops the step, naming the cell.
 #include <array>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "flow/residual.hpp"
+#include "motion/ale_geometry.hpp"
 
 namespace ft::timestep {
 
@@ -53,6 +55,12 @@ class RungeKutta4 {
   // new level; throws NonPhysicalState (q then holds the last good level).
   void step(std::vector<flow::State>& q, const std::vector<double>& dt, long iteration,
             bool local_steps = false);
+  // Moving mesh (ALE, time-accurate): before stage k the mesh is moved to the positions
+  // `positions(k, c_k, x)` gives for t^n + c_k dt; the stage then uses the face speeds and volumes
+  // of `ale` (the GCL-exact geometry): V^k Q^k = V^n Q^n - c_k dt R(Q^(k-1)). A failed step
+  // moves the mesh back to x^n.
+  using StagePositions = std::function<void(int stage, double c, std::vector<mesh::Vec3>& x)>;
+  void set_moving_mesh(motion::AleGeometry* ale, StagePositions positions);
   // The residual of the last stage's start, R(Q^n), for convergence monitoring.
   const std::vector<flow::State>& first_stage_residual() const { return r0_; }
   // Cells the last step newly had to compute at first order (a-posteriori fallback).
@@ -69,6 +77,9 @@ class RungeKutta4 {
   void update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha);
 
   flow::Residual& residual_;
+  motion::AleGeometry* ale_ = nullptr;
+  StagePositions positions_;
+  std::vector<mesh::Vec3> x_stage_;
   std::vector<flow::State> q0_, q_in_, r_, r0_;
   std::vector<double> dt_;
   // The vacuum fix (see above): true if q was a vacuum cell (and is now fixed).

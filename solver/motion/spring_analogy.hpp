@@ -1,0 +1,68 @@
+#pragma once
+// Mesh deformation by the note's improved spring analogy (eqs. 1-2): every edge of the mesh is a
+// spring of stiffness
+//   K_ij = (phi / beta) l_ij^psi,
+// beta the smallest internal angle (radians) facing the edge among the triangles of the cells
+// that contain it (torsional effect: a vertex closing on an edge stiffens it), phi = 5 and
+// psi = -2 on the edges of the element layer that touches the moving body, phi = 1, psi = -2
+// elsewhere. The node forces are held at the values that keep the initial mesh in equilibrium,
+// so in displacements d = x - x0 the system is sum_j K_ij (d_j - d_i) = 0 at the free nodes,
+// with Dirichlet data on the body (its rigid motion) and on the far field (fixed). It is solved
+// by Jacobi iterations warm-started from the previous displacement; the stiffness is recomputed
+// from the current mesh every `stiffness_interval` solves (the note warns against too often).
+//
+// Two reference models for the deformation-limit study: plain linear springs (K = 1 / l, the
+// classic Batina model) and torsional springs without the near-body stiffening (phi = 1).
+#include <string>
+#include <vector>
+
+#include "mesh/tet_mesh.hpp"
+
+namespace ft::motion {
+
+enum class SpringModel { Linear, Torsional, Note };
+SpringModel spring_model_from_name(const std::string& name);  // linear | torsional | note
+
+class SpringAnalogy {
+ public:
+  // moving_tag: boundary tag whose nodes get the prescribed displacement; every other boundary
+  // node is fixed.
+  SpringAnalogy(const mesh::TetMesh& m, SpringModel model, int32_t moving_tag, int jacobi_iterations,
+                int stiffness_interval);
+
+  // New node positions x (size n_nodes) for the body displacement d_body(x0) of each moving node:
+  // moving nodes are set exactly, fixed boundary nodes stay at x0, free nodes follow by Jacobi.
+  template <class BodyDisplacement>
+  void deform(const BodyDisplacement& d_body, std::vector<mesh::Vec3>& x);
+
+  const std::vector<double>& stiffness() const { return k_; }  // per edge
+  int jacobi_iterations() const { return iterations_; }
+  // Recompute the stiffness from positions x (the solves do so every stiffness_interval).
+  void update_stiffness(const std::vector<mesh::Vec3>& x);
+
+ private:
+  void jacobi();
+
+  const mesh::TetMesh& mesh_;
+  SpringModel model_;
+  int iterations_, interval_, solves_ = 0;
+  std::vector<mesh::Vec3> x0_, d_, d_next_;
+  std::vector<char> kind_;                       // 0 free, 1 moving, 2 fixed
+  std::vector<char> near_body_edge_;             // edge of a cell touching the moving boundary
+  std::vector<mesh::Index> node_edge_offset_, node_edge_, node_other_;  // CSR node -> (edge, other node)
+  std::vector<double> k_;
+};
+
+template <class BodyDisplacement>
+void SpringAnalogy::deform(const BodyDisplacement& d_body, std::vector<mesh::Vec3>& x) {
+  const mesh::Index n = mesh_.n_nodes();
+  for (mesh::Index i = 0; i < n; ++i)
+    if (kind_[i] == 1) d_[i] = d_body(x0_[i]);
+  if (interval_ > 0 && solves_ > 0 && solves_ % interval_ == 0) update_stiffness(x);
+  ++solves_;
+  jacobi();
+  x.resize(size_t(n));
+  for (mesh::Index i = 0; i < n; ++i) x[i] = x0_[i] + d_[i];
+}
+
+}  // namespace ft::motion

@@ -1,0 +1,118 @@
+// Mesh motion: the pitch convention, swept volumes and the discrete geometric conservation law,
+// free-stream preservation on moving meshes (with the GCL switched off as negative control), and
+// the spring analogy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "flow/residual.hpp"
+#include "mesh/box_mesh.hpp"
+#include "mesh/quality.hpp"
+#include "motion/ale_geometry.hpp"
+#include "motion/rigid_motion.hpp"
+#include "motion/spring_analogy.hpp"
+#include "time/runge_kutta.hpp"
+
+using namespace ft;
+using mesh::Vec3;
+
+namespace {
+mesh::TetMesh box(int n, double perturbation, bool body_at_x0 = false) {
+  mesh::BoxMeshSpec s;
+  s.nx = s.ny = s.nz = n;
+  s.perturbation = perturbation;
+  if (body_at_x0) s.tag = [](const Vec3& c) { return c.x() < 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
+  return mesh::TetMesh::build(mesh::box_mesh(s), "box");
+}
+
+// A smooth non-rigid motion of the interior that vanishes on the box's faces.
+Vec3 wobble(const Vec3& x, double t) {
+  const double b = std::sin(M_PI * x.x()) * std::sin(M_PI * x.y()) * std::sin(M_PI * x.z());
+  return x + 0.04 * b * Vec3(std::sin(2 * t + x.y()), std::cos(3 * t + x.z()), std::sin(t + 2 * x.x()));
+}
+}  // namespace
+
+TEST(Motion, PitchRaisesTheAngleOfAttack) {
+  // The free stream at alpha_0 seen from the body pitched by theta is at alpha_0 + theta.
+  const double a0 = 0.2, theta = 0.15;
+  const Vec3 v(std::cos(a0), 0, std::sin(a0));
+  const Vec3 seen = motion::pitch_rotation(theta).transpose() * v;
+  EXPECT_NEAR(std::atan2(seen.z(), seen.x()), a0 + theta, 1e-15);
+}
+
+TEST(Motion, SweptVolumeOfATranslationAndTheGclOfAnyMotion) {
+  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(0.1, 0.2, 0.7);
+  EXPECT_NEAR(motion::swept_volume(a, b, c, a + d, b + d, c + d), 0.5 * 0.7, 1e-15);
+  // Random smooth deformation of a perturbed box: each cell's volume change is the sum of its
+  // faces' swept volumes, to round-off.
+  mesh::TetMesh m = box(5, 0.3);
+  motion::AleGeometry ale(m);
+  const std::vector<Vec3> x0 = m.x;
+  std::vector<Vec3> x(x0.size());
+  for (int step = 0; step < 5; ++step) {
+    ale.begin_step();
+    for (double stage : {0.25, 1.0 / 3.0, 0.5, 1.0}) {
+      for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(x0[i], 0.3 * (step + stage));
+      ale.to_stage(x, stage, 0.3);
+      EXPECT_LT(ale.gcl_residual(), 1e-13) << "step " << step << " stage " << stage;
+    }
+  }
+}
+
+namespace {
+// Max relative deviation from the free stream after `steps` RK steps on the moving box.
+double freestream_deviation(bool gcl, int steps) {
+  mesh::TetMesh m = box(5, 0.3);
+  flow::FlowConfig cfg;
+  cfg.free_stream = {4.0, 10.0, "freestream", cfg.gas};
+  cfg.order = 2;
+  cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
+  flow::Residual residual(m, cfg);
+  motion::AleGeometry ale(m, gcl);
+  timestep::RungeKutta4 rk(residual);
+  const std::vector<Vec3> x0 = m.x;
+  double t = 0;
+  const double dt = 0.02;
+  rk.set_moving_mesh(&ale, [&](int, double c, std::vector<Vec3>& x) {
+    x.resize(x0.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(x0[i], 5 * (t + c * dt));
+  });
+  const flow::State qinf = cfg.free_stream.state();
+  std::vector<flow::State> q(size_t(m.n_cells()), qinf);
+  std::vector<double> dts(q.size(), dt);
+  for (int s = 0; s < steps; ++s, t += dt) rk.step(q, dts, s);
+  double worst = 0;
+  for (const auto& c : q)
+    for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(c[k] - qinf[k]) / std::max(1.0, std::abs(qinf[k])));
+  return worst;
+}
+}  // namespace
+
+TEST(Motion, FreeStreamStaysUniformOnADeformingMeshOnlyWithTheGcl) {
+  EXPECT_LT(freestream_deviation(true, 100), 1e-13);
+  EXPECT_GT(freestream_deviation(false, 100), 1e-6);  // negative control
+}
+
+TEST(Motion, SpringsFollowTheBodyAndKeepTheMeshValid) {
+  const mesh::TetMesh m = box(6, 0.2, /*body_at_x0=*/true);
+  for (auto model : {motion::SpringModel::Linear, motion::SpringModel::Torsional, motion::SpringModel::Note}) {
+    motion::SpringAnalogy springs(m, model, mesh::kBody, 200, 0);
+    std::vector<Vec3> x;
+    // No body motion: the mesh stays as it is.
+    springs.deform([](const Vec3&) { return Vec3::Zero(); }, x);
+    for (mesh::Index i = 0; i < m.n_nodes(); ++i) ASSERT_EQ(x[i], m.x[i]);
+    // The face x = 0 pushed in by 0.1: the interior follows, monotonically in between (each
+    // Jacobi value is a weighted mean), and no cell inverts.
+    springs.deform([](const Vec3&) { return Vec3(0.1, 0, 0); }, x);
+    for (mesh::Index i = 0; i < m.n_nodes(); ++i) {
+      const double d = x[i].x() - m.x[i].x();
+      ASSERT_GE(d, -1e-15);
+      ASSERT_LE(d, 0.1 + 1e-15);
+    }
+    mesh::TetMesh moved = m;
+    moved.x = x;
+    moved.update_geometry();
+    EXPECT_GT(mesh::mesh_quality(moved).min_volume, 0.0);
+  }
+}
