@@ -34,8 +34,9 @@ add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --re
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
 add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800)
+add_test(NAME verify_freestream_moving_coarse COMMAND freetrim verify freestream-moving --level coarse --steps 40)
 add_test(NAME verify_cone20_coarse COMMAND freetrim verify cone20 --level coarse --steps 1000)
 
 set_tests_properties(cli verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse
-                     verify_cone20_coarse bench_smoke
+                     verify_cone20_coarse verify_freestream_moving_coarse bench_smoke
                      PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")

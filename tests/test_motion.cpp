@@ -100,11 +100,11 @@ TEST(Motion, SpringsFollowTheBodyAndKeepTheMeshValid) {
     motion::SpringAnalogy springs(m, model, mesh::kBody, 200, 0);
     std::vector<Vec3> x;
     // No body motion: the mesh stays as it is.
-    springs.deform([](const Vec3&) { return Vec3::Zero(); }, x);
+    springs.deform([](const Vec3&) -> Vec3 { return Vec3::Zero(); }, x);
     for (mesh::Index i = 0; i < m.n_nodes(); ++i) ASSERT_EQ(x[i], m.x[i]);
     // The face x = 0 pushed in by 0.1: the interior follows, monotonically in between (each
     // Jacobi value is a weighted mean), and no cell inverts.
-    springs.deform([](const Vec3&) { return Vec3(0.1, 0, 0); }, x);
+    springs.deform([](const Vec3&) -> Vec3 { return Vec3(0.1, 0, 0); }, x);
     for (mesh::Index i = 0; i < m.n_nodes(); ++i) {
       const double d = x[i].x() - m.x[i].x();
       ASSERT_GE(d, -1e-15);

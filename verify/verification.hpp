@@ -22,5 +22,8 @@ nlohmann::ordered_json freestream_fixed(const Options& opt);
 nlohmann::ordered_json mms(const Options& opt);
 nlohmann::ordered_json cone(const Options& opt, double half_angle_deg);
 nlohmann::ordered_json sphere(const Options& opt);
+// Free stream on moving meshes (three motions, GCL on and off); gcl_only: the GCL residual alone.
+nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only);
+nlohmann::ordered_json deformation_limit(const Options& opt);
 
 }  // namespace ft::verify

@@ -14,6 +14,7 @@
 // Two reference models for the deformation-limit study: plain linear springs (K = 1 / l, the
 // classic Batina model) and torsional springs without the near-body stiffening (phi = 1).
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mesh/tet_mesh.hpp"
@@ -32,6 +33,8 @@ class SpringAnalogy {
 
   // New node positions x (size n_nodes) for the body displacement d_body(x0) of each moving node:
   // moving nodes are set exactly, fixed boundary nodes stay at x0, free nodes follow by Jacobi.
+  // d_body must return a mesh::Vec3, not an Eigen expression (a lambda `return a(p) - p;` returns
+  // one that refers to a dead temporary: write `-> mesh::Vec3`); deform rejects expressions.
   template <class BodyDisplacement>
   void deform(const BodyDisplacement& d_body, std::vector<mesh::Vec3>& x);
 
@@ -56,6 +59,8 @@ class SpringAnalogy {
 template <class BodyDisplacement>
 void SpringAnalogy::deform(const BodyDisplacement& d_body, std::vector<mesh::Vec3>& x) {
   const mesh::Index n = mesh_.n_nodes();
+  static_assert(std::is_same_v<std::decay_t<decltype(d_body(x0_[0]))>, mesh::Vec3>,
+                "d_body must return mesh::Vec3 (see above)");
   for (mesh::Index i = 0; i < n; ++i)
     if (kind_[i] == 1) d_[i] = d_body(x0_[i]);
   if (interval_ > 0 && solves_ > 0 && solves_ % interval_ == 0) update_stiffness(x);

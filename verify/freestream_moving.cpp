@@ -1,0 +1,146 @@
+// Free-stream preservation on moving meshes (Thomas & Lombard's GCL test): a uniform Mach 4 stream
+// on the capsule mesh, the wall replaced by far-field conditions, under
+//   (a) whole-mesh rotation, theta(t) = 10 deg sin(omega t) about the centre of gravity;
+//   (b) the body pitching the same way, the interior following by the note's spring analogy;
+//   (c) a smooth non-rigid deformation of the interior (body and far field fixed).
+// After `steps` global time steps the largest relative deviation from the free stream must be
+// at most 1e-12; with the GCL treatment switched off (face speeds from the mean vertex velocity at
+// the stage's geometry, volumes from the moved cells) it must deviate by at least 1e-6 (negative
+// control). The discrete GCL itself (volume change minus swept volume, relative) is recorded at
+// every stage (`freetrim verify gcl` reports it alone).
+#include <cmath>
+#include <functional>
+#include <iostream>
+
+#include "case_geometry.hpp"
+#include "flow/residual.hpp"
+#include "motion/ale_geometry.hpp"
+#include "motion/rigid_motion.hpp"
+#include "motion/spring_analogy.hpp"
+#include "time/runge_kutta.hpp"
+#include "verification.hpp"
+
+namespace ft::verify {
+
+namespace {
+constexpr double kAmplitude = 10.0 * M_PI / 180.0;
+
+struct MovingRun {
+  double max_rel_deviation = 0, max_gcl_residual = 0;
+};
+
+// Positions of every node at time t, for one kind of motion.
+using Motion = std::function<void(double t, std::vector<mesh::Vec3>& x)>;
+
+MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, long steps, double& dt_out) {
+  flow::FlowConfig cfg;
+  cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
+  cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
+  cfg.order = 2;
+  flow::Residual residual(m, cfg);
+  motion::AleGeometry ale(m, gcl);
+  timestep::RungeKutta4 rk(residual);
+  const flow::State ref = cfg.free_stream.state();
+  std::vector<flow::State> q(size_t(m.n_cells()), ref);
+  std::vector<double> lambda(q.size()), dt(q.size());
+  timestep::time_steps(residual, q, 0.8, false, lambda, dt);
+  dt_out = dt[0];
+  double t = 0;
+  MovingRun out;
+  rk.set_moving_mesh(&ale, [&](int, double c, std::vector<mesh::Vec3>& x) { motion(t + c * dt[0], x); });
+  for (long s = 0; s < steps; ++s) {
+    rk.step(q, dt, s);
+    t += dt[0];
+    out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+  }
+  for (const auto& c : q)
+    for (int k = 0; k < 5; ++k)
+      out.max_rel_deviation = std::max(out.max_rel_deviation, std::abs(c[k] - ref[k]) / std::max(1.0, std::abs(ref[k])));
+  return out;
+}
+}  // namespace
+
+nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only) {
+  const std::string level = opt.level.empty() ? "medium" : opt.level;
+  const long steps = opt.steps > 0 ? opt.steps : 1000;
+  const double threshold = 1e-12, control_threshold = 1e-6, gcl_threshold = 1e-13;
+  const io::Case c = meshgen::reference_capsule_case(level);
+  const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
+  const mesh::Vec3 cg = c.geometry.center_of_gravity;
+  const std::string name = gcl_only ? "gcl" : "freestream-moving";
+  std::cout << name << ": uniform Mach 4 stream, " << level << " capsule mesh (" << m0.n_cells()
+            << " cells, wall replaced by far field), " << steps << " steps, order 2\n";
+  // One period of the pitching in 1000 steps of the CFL condition's step (a shorter run sees part
+  // of it, at the same mesh speeds).
+  double dt = 0;
+  {
+    flow::FlowConfig cfg;
+    cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
+    flow::Residual r(m0, cfg);
+    std::vector<flow::State> q(size_t(m0.n_cells()), cfg.free_stream.state());
+    std::vector<double> lambda(q.size()), dts(q.size());
+    timestep::time_steps(r, q, 0.8, false, lambda, dts);
+    dt = dts[0];
+  }
+  const double omega = 2 * M_PI / (1000 * dt);
+  const std::vector<mesh::Vec3> x0 = m0.x;
+  auto theta = [&](double t) { return kAmplitude * std::sin(omega * t); };
+
+  motion::SpringAnalogy springs(m0, motion::SpringModel::Note, mesh::kBody, 4, 0);
+  const double r_body = 0.8, r_far = c.mesh.farfield_radius;
+  std::vector<std::pair<std::string, Motion>> motions{
+      {"whole-mesh rotation", [&](double t, std::vector<mesh::Vec3>& x) { motion::pitch_all(x0, cg, theta(t), x); }},
+      {"spring deformation", [&](double t, std::vector<mesh::Vec3>& x) {
+         const double th = theta(t);
+         springs.deform([&](const mesh::Vec3& p) -> mesh::Vec3 { return motion::pitched(p, cg, th) - p; }, x);
+       }},
+      {"non-rigid interior", [&](double t, std::vector<mesh::Vec3>& x) {
+         x.resize(x0.size());
+         for (size_t i = 0; i < x0.size(); ++i) {
+           const mesh::Vec3& p = x0[i];
+           const double r = (p - cg).norm();
+           const double w = std::clamp((r - r_body) / 1.0, 0.0, 1.0) * std::clamp((r_far - r) / 1.0, 0.0, 1.0);
+           x[i] = p + 0.05 * w * mesh::Vec3(std::sin(omega * t + 2 * p.y()), std::sin(2 * omega * t + 2 * p.z()),
+                                             std::cos(omega * t + 2 * p.x()) - 1.0);
+         }
+       }}};
+  nlohmann::ordered_json out{{"name", name}, {"level", level}, {"cells", m0.n_cells()}, {"steps", steps},
+                             {"dt", dt}, {"threshold", threshold}};
+  double worst = 0, worst_off = 1e300, worst_gcl = 0;
+  for (auto& [label, motion] : motions) {
+    double dt_run = 0;
+    const MovingRun on = run_moving(m0, motion, true, steps, dt_run);
+    worst = std::max(worst, on.max_rel_deviation);
+    worst_gcl = std::max(worst_gcl, on.max_gcl_residual);
+    nlohmann::ordered_json row{{"motion", label}, {"max_rel_deviation", on.max_rel_deviation},
+                               {"max_gcl_residual", on.max_gcl_residual}};
+    std::cout << "  " << label << ": max relative deviation " << on.max_rel_deviation << ", GCL residual "
+              << on.max_gcl_residual;
+    if (!gcl_only) {
+      const MovingRun off = run_moving(m0, motion, false, steps, dt_run);
+      worst_off = std::min(worst_off, off.max_rel_deviation);
+      row["max_rel_deviation_gcl_off"] = off.max_rel_deviation;
+      std::cout << "; GCL off: " << off.max_rel_deviation;
+    }
+    std::cout << "\n" << std::flush;
+    out["motions"].push_back(row);
+  }
+  out["max_gcl_residual"] = worst_gcl;
+  if (gcl_only) {
+    out["gcl_threshold"] = gcl_threshold;
+    out["passed"] = worst_gcl <= gcl_threshold;
+    std::cout << "  " << (worst_gcl <= gcl_threshold ? "PASSED" : "FAILED") << ": GCL residual " << worst_gcl
+              << " (threshold " << gcl_threshold << ")\n";
+    return out;
+  }
+  out["max_rel_deviation"] = worst;
+  out["max_rel_deviation_gcl_off"] = worst_off;
+  out["control_threshold"] = control_threshold;
+  out["passed"] = worst <= threshold && worst_off >= control_threshold && worst_gcl <= gcl_threshold;
+  std::cout << "  " << (out["passed"].get<bool>() ? "PASSED" : "FAILED") << ": " << worst << " (<= " << threshold
+            << "); GCL off at least " << worst_off << " (>= " << control_threshold << "); GCL residual "
+            << worst_gcl << " (<= " << gcl_threshold << ")\n";
+  return out;
+}
+
+}  // namespace ft::verify
