@@ -100,8 +100,8 @@ int main(int argc, char** argv) {
   auto* mesh = app.add_subcommand("mesh", "Mesh a case's fluid domain (or import its mesh file) "
                                           "and write the mesh and its quality summary");
   add_case_args(mesh, mesh_args);
-  auto* run = app.add_subcommand("run", "Run a case: mesh, then solve (the solver is not "
-                                        "implemented yet: stops after meshing)");
+  auto* run = app.add_subcommand("run", "Run a case: mesh, then solve (a steady solution at a fixed "
+                                        "angle, or a free or prescribed pitching run after a steady start)");
   add_case_args(run, run_args);
   bool schema_json = false;
   auto* schema = app.add_subcommand("schema", "List every case-file key with its type and default");

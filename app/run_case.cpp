@@ -1,12 +1,14 @@
 #include "run_case.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
 #include "io/vtu_fields.hpp"
 #include "run/steady.hpp"
+#include "run/unsteady.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::app {
@@ -56,18 +58,61 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
 }
 }  // namespace
 
+// The time-accurate part of a free or prescribed run, from the steady solution in q.
+void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
+                const std::string& dir, nlohmann::ordered_json& s) {
+  std::ofstream hist(dir + "/history_motion.csv");
+  hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual\n" << std::setprecision(12);
+  std::cout << c.dynamics.mode << " motion from alpha " << c.flow.alpha_deg << " deg (time in D / U_ref, U_ref = "
+            << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
+            << ") ...\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, [&](const run::UnsteadyRow& r) {
+      hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
+           << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "\n" << std::flush;
+      if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
+                  << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
+                  << r.dcm_dt << "  elapsed " << std::setw(7) << elapsed << " s  (" << elapsed / r.step
+                  << " s/step)\n" << std::flush;
+      }
+    });
+    const bool met = u.stopped_by == "criterion";
+    s["motion"] = {{"mode", c.dynamics.mode}, {"mesh_motion", c.dynamics.mesh_motion},
+                   {"stopped_by", u.stopped_by}, {"steps", u.steps}, {"physical_time", u.t},
+                   {"wall_seconds", u.wall_seconds}, {"flow_seconds", u.flow_seconds},
+                   {"motion_seconds", u.motion_seconds}, {"max_gcl_residual", u.max_gcl_residual},
+                   {"final_alpha_deg", u.alpha_deg}, {"final_cm", u.cm}};
+    s["criterion_met"] = met;
+    s["alpha_trim_deg"] = met ? nlohmann::ordered_json(u.alpha_deg) : nlohmann::ordered_json(nullptr);
+    s["steps"] = u.steps;
+    s["physical_time"] = u.t;
+    s["wall_seconds"] = u.wall_seconds;
+    if (c.dynamics.mode == "free") {
+      s["status"] = met ? "complete" : "incomplete";
+      if (!met) s["reason"] = "trim criterion (eq. 13) not met in dynamics.max_steps";
+    }
+    io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
+    std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (motion "
+              << u.motion_seconds << " s): alpha " << u.alpha_deg << " deg, Cm " << u.cm
+              << (met ? " (trim criterion met)" : "") << "\n";
+  } catch (const run::MeshInverted& e) {
+    s["status"] = "failed";
+    s["reason"] = e.what();
+  }
+}
+
 nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const std::string& dir,
                                 const nlohmann::ordered_json& mesh_summary) {
   nlohmann::ordered_json s;
   s["case"] = c.source;
   s["reference_velocity"] = c.flow.reference_velocity;
   s["cells"] = m.n_cells();
-  if (c.dynamics.mode != "fixed") {
-    s["status"] = "incomplete";
-    s["reason"] = "stopped after meshing: the " + c.dynamics.mode +
-                  " motion (moving mesh, pitch dynamics) is not implemented yet";
-  } else {
-    flow::Residual residual(m, run::flow_config_from_case(c));
+  mesh::TetMesh moving = m;  // the unsteady modes move it
+  {
+    flow::Residual residual(moving, run::flow_config_from_case(c));
     std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
     std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
     try {
@@ -99,11 +144,12 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
       s["status"] = r.stopped_by == "max_iterations" ? "incomplete" : "complete";
       if (r.stopped_by == "max_iterations") s["reason"] = "not converged in steady.max_iterations";
+      if (c.dynamics.mode != "fixed") run_motion(c, residual, moving, q, dir, s);
     } catch (const timestep::NonPhysicalState& e) {
       s["status"] = "failed";
       s["reason"] = e.what();
       // q holds the last good level: keep it for a look at what went wrong.
-      io::write_volume_fields(dir + "/last_good_fields.vtu", m, q, residual.config().free_stream);
+      io::write_volume_fields(dir + "/last_good_fields.vtu", moving, q, residual.config().free_stream);
       s["last_good_state"] = dir + "/last_good_fields.vtu";
     }
   }

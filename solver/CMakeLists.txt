@@ -15,6 +15,7 @@ add_library(ft_core
   motion/spring_analogy.cpp
   motion/ale_geometry.cpp
   run/steady.cpp
+  run/unsteady.cpp
 )
 target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

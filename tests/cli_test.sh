@@ -48,12 +48,20 @@ for f in mesh.vtu mesh.ftm; do
   if [ "$cells_i" = "$(tr -d ' \n' <"$work/a/mesh_summary.json" | grep -o '"cells":[0-9]*')" ]; then passes=$((passes + 1)); else
     fails=$((fails + 1)); echo "FAIL: import $f changed the cell count ($cells_i)"; fi
 done
-printf '{ "flow": { "reference_velocity": "freestream" }, "mesh": { "file": "%s" }, "dynamics": { "mode": "free" } }\n' \
-  "$work/a/mesh.ftm" >"$work/free.json"
-check "free run stops after meshing and says so" "$exe" run "$work/free.json" --out "$work/run"
-grep -q "free motion (moving mesh, pitch dynamics) is not implemented yet" "$work/out" && passes=$((passes + 1)) ||
-  { fails=$((fails + 1)); echo "FAIL: run did not say the free motion is missing"; }
-check "its summary says incomplete" grep -q '"status": "incomplete"' "$work/run/summary.json"
+# Short free and prescribed runs (a few steps after a short first-order start): they run the
+# coupled ALE step, write the motion history and a summary that says the criterion was not met.
+for mode in free prescribed; do
+  cat >"$work/$mode.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 30 },
+  "dynamics": { "mode": "$mode", "max_steps": 10, "history_every": 1, "mesh_motion": "springs" } }
+JSON
+  check "$mode run" "$exe" run "$work/$mode.json" --out "$work/$mode"
+  check "$mode: 10 steps in the summary" grep -q '"steps": 10' "$work/$mode/summary.json"
+  check "$mode: criterion not met" grep -q '"criterion_met": false' "$work/$mode/summary.json"
+  check "$mode: motion history" test "$(wc -l <"$work/$mode/history_motion.csv")" -ge 10
+done
+check "free: incomplete" grep -q '"status": "incomplete"' "$work/free/summary.json"
 
 # A short first-order steady run on the coarse capsule: it runs, writes its history and loads.
 cat >"$work/steady.json" <<JSON

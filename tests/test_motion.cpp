@@ -74,7 +74,7 @@ double freestream_deviation(bool gcl, int steps) {
   const std::vector<Vec3> x0 = m.x;
   double t = 0;
   const double dt = 0.02;
-  rk.set_moving_mesh(&ale, [&](int, double c, std::vector<Vec3>& x) {
+  rk.set_moving_mesh(&ale, [&](int, double c, const std::vector<flow::State>&, std::vector<Vec3>& x) {
     x.resize(x0.size());
     for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(x0[i], 5 * (t + c * dt));
   });

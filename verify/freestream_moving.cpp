@@ -47,7 +47,9 @@ MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, long steps
   dt_out = dt[0];
   double t = 0;
   MovingRun out;
-  rk.set_moving_mesh(&ale, [&](int, double c, std::vector<mesh::Vec3>& x) { motion(t + c * dt[0], x); });
+  rk.set_moving_mesh(&ale, [&](int, double c, const std::vector<flow::State>&, std::vector<mesh::Vec3>& x) {
+    motion(t + c * dt[0], x);
+  });
   for (long s = 0; s < steps; ++s) {
     rk.step(q, dt, s);
     t += dt[0];

@@ -195,6 +195,14 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.trim_window = d["trim_window"];
   c.dynamics.trim_rate_tol = d["trim_rate_tol"];
   c.dynamics.trim_cm_tol = d["trim_cm_tol"];
+  c.dynamics.mesh_motion = d["mesh_motion"];
+  c.dynamics.spring_model = d["spring_model"];
+  c.dynamics.spring_iterations = d["spring_iterations"];
+  c.dynamics.stiffness_interval = d["stiffness_interval"];
+  c.dynamics.max_steps = d["max_steps"];
+  c.dynamics.history_every = d["history_every"];
+  c.dynamics.prescribed_amplitude_deg = d["prescribed_amplitude_deg"];
+  c.dynamics.prescribed_omega = d["prescribed_omega"];
   c.output.dir = r["output"]["dir"];
   return c;
 }

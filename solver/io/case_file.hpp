@@ -55,6 +55,10 @@ struct Case {
     double inertia, damping;
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
+    std::string mesh_motion, spring_model;
+    int spring_iterations, stiffness_interval;
+    long max_steps, history_every;
+    double prescribed_amplitude_deg, prescribed_omega;
   } dynamics;
   struct Output {
     std::string dir;

@@ -156,6 +156,18 @@ std::vector<SchemaKey> build() {
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),
       num("dynamics.trim_cm_tol", 1e-4, 0, 1, "Bound on |Cm| (eq. 13)", kExclusive),
+      choice("dynamics.mesh_motion", "springs", {"springs", "rigid"},
+             "Mesh motion: the body turns and the interior follows by springs, or the whole mesh turns"),
+      choice("dynamics.spring_model", "note", {"note", "torsional", "linear"},
+             "Spring stiffness: the note's eq. 1 model, torsional without near-body stiffening, or 1/l"),
+      integer("dynamics.spring_iterations", 4, 1, 10000, "Jacobi iterations per mesh update (the note: 3-4)"),
+      integer("dynamics.stiffness_interval", 20, 0, 1000000,
+              "Mesh updates between stiffness updates (0: never; the note warns against too often)"),
+      integer("dynamics.max_steps", 200000, 1, 100000000, "Time steps at most"),
+      integer("dynamics.history_every", 10, 1, 1000000, "Steps between history rows"),
+      num("dynamics.prescribed_amplitude_deg", 5.0, 0, 90, "Prescribed pitching: amplitude [deg]"),
+      num("dynamics.prescribed_omega", 1.0, 0, 1e3, "Prescribed pitching: angular frequency [U_ref / D]",
+          kExclusive),
 
       optional_text("output.dir", "Output folder; default reports/runs/<name>"),
   };

@@ -104,7 +104,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   for (int k = 0; k < 4; ++k) {
     q_in_ = q;
     if (ale_) {
-      positions_(k, kStageCoefficients[k], x_stage_);
+      positions_(k, kStageCoefficients[k], q_in_, x_stage_);
       ale_->to_stage(x_stage_, kStageCoefficients[k], dt[0]);
       residual_.set_wall_motion(&ale_->node_velocity());
     }

@@ -56,10 +56,12 @@ class RungeKutta4 {
   void step(std::vector<flow::State>& q, const std::vector<double>& dt, long iteration,
             bool local_steps = false);
   // Moving mesh (ALE, time-accurate): before stage k the mesh is moved to the positions
-  // `positions(k, c_k, x)` gives for t^n + c_k dt; the stage then uses the face speeds and volumes
+  // `positions(k, c_k, q_in, x)` gives for t^n + c_k dt (q_in: the stage's input state Q^(k-1),
+  // on the mesh as it is, for a coupled body motion); the stage then uses the face speeds and volumes
   // of `ale` (the GCL-exact geometry): V^k Q^k = V^n Q^n - c_k dt R(Q^(k-1)). A failed step
   // moves the mesh back to x^n.
-  using StagePositions = std::function<void(int stage, double c, std::vector<mesh::Vec3>& x)>;
+  using StagePositions = std::function<void(int stage, double c, const std::vector<flow::State>& q_in,
+                                            std::vector<mesh::Vec3>& x)>;
   void set_moving_mesh(motion::AleGeometry* ale, StagePositions positions);
   // The residual of the last stage's start, R(Q^n), for convergence monitoring.
   const std::vector<flow::State>& first_stage_residual() const { return r0_; }
