@@ -11,6 +11,8 @@ BUILD_TYPE ?= Release
 NATIVE     ?= OFF
 SANITIZE   ?= OFF
 JOBS       ?= 2
+# make run's bound on the free oscillation's time steps (it does not reach trim yet: README)
+STEPS      ?= 1000
 CASE       ?= cases/note_case3.json
 
 # Debian 12 packages the project needs (shared/notes/platform.md).
@@ -41,7 +43,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) $(if $(TEST_EXCLUDE),-E '$(TEST_EXCLUDE)')
 
 run: build
-	$(BUILD)/bin/freetrim run $(CASE)
+	$(BUILD)/bin/freetrim run $(CASE) --max-steps $(STEPS)
 
 verify: build
 	mkdir -p reports/verify

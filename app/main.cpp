@@ -18,6 +18,7 @@ namespace {
 
 struct CaseArgs {
   std::string case_path, level, out;
+  long max_steps = 0;  // run only: overrides dynamics.max_steps (0: the case's)
   bool json = false;
 };
 
@@ -34,6 +35,10 @@ void add_case_args(CLI::App* cmd, CaseArgs& a) {
 ft::io::Case load(const CaseArgs& a) {
   ft::io::Case c = ft::io::load_case(a.case_path);
   if (!a.level.empty()) ft::io::override_mesh_level(c, a.level);
+  if (a.max_steps > 0) {
+    c.dynamics.max_steps = a.max_steps;
+    c.resolved["dynamics"]["max_steps"] = a.max_steps;
+  }
   return c;
 }
 
@@ -103,6 +108,8 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a case: mesh, then solve (a steady solution at a fixed "
                                         "angle, or a free or prescribed pitching run after a steady start)");
   add_case_args(run, run_args);
+  run->add_option("--max-steps", run_args.max_steps, "Time steps at most, overriding dynamics.max_steps")
+      ->check(CLI::PositiveNumber);
   bool schema_json = false;
   auto* schema = app.add_subcommand("schema", "List every case-file key with its type and default");
   schema->add_flag("--json", schema_json, "As JSON");
