@@ -126,12 +126,16 @@ AxisymmetricBody AxisymmetricBody::clipped_at(double x_cut) const {
       continue;
     }
     if (s.a.x() > x_cut) break;
-    const double t = crossing(s, x_cut);
-    const Vec2 p{x_cut, s.point(t).y()};
-    segs.push_back(s.kind == ProfileSegment::Kind::Line
-                       ? ProfileSegment::line(s.a, p)
-                       : ProfileSegment::arc(s.centre, s.radius, s.phi_a, s.phi_a + t * (s.phi_b - s.phi_a)));
-    segs.back().b = p;  // exactly on the plane
+    // The plane through a joint (s starts on it): close there, without a zero-length piece.
+    const bool at_joint = s.a.x() == x_cut;
+    const double t = at_joint ? 0.0 : crossing(s, x_cut);
+    const Vec2 p{x_cut, at_joint ? s.a.y() : s.point(t).y()};
+    if (!at_joint) {
+      segs.push_back(s.kind == ProfileSegment::Kind::Line
+                         ? ProfileSegment::line(s.a, p)
+                         : ProfileSegment::arc(s.centre, s.radius, s.phi_a, s.phi_a + t * (s.phi_b - s.phi_a)));
+      segs.back().b = p;  // exactly on the plane
+    }
     std::vector<FeatureCircle> features;
     for (const FeatureCircle& f : features_)
       if (f.x < x_cut) features.push_back(f);

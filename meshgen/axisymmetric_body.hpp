@@ -68,8 +68,8 @@ class AxisymmetricBody {
 
   // The part of the body in front of the plane x = x_cut, closed by the disc there: the profile up
   // to where it first crosses the plane, then down the plane to the axis. Features behind the
-  // plane are dropped; the cut circle becomes one ("outflow plane"). A body that does not reach
-  // the plane is returned as it is.
+  // plane are dropped; the cut circle becomes one ("outflow plane"). A body wholly in front of
+  // the plane is returned as it is (callers check that the plane cuts the body).
   AxisymmetricBody clipped_at(double x_cut) const;
   // Radius of the cut circle of clipped_at(x_cut) (0 if the body does not reach the plane).
   double radius_at_cut(double x_cut) const;
