@@ -66,12 +66,6 @@ void Residual::end_fallback_step() {
   fallback_now_.clear();
 }
 
-void Residual::release_first_order_cells() {
-  std::fill(first_order_cell_.begin(), first_order_cell_.end(), kSecondOrder);
-  fallback_now_.clear();
-  first_order_count_ = 0;
-}
-
 void Residual::set_order(int order) {
   config_.order = order;
   if (order == 2) {

@@ -83,8 +83,6 @@ class Residual {
   // flipping between the orders every step stalls a steady run (or, in the unsteady regions of
   // a capsule's lee side, feeds an instability).
   void end_fallback_step();
-  // Back to second order everywhere (a new run from a given state).
-  void release_first_order_cells();
   long first_order_cells() const { return first_order_count_; }
 
   // Moving mesh: the wall nodes' velocities (and the mesh's current geometry) for the slip wall.
