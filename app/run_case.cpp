@@ -67,8 +67,19 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
             << ") ...\n";
   const auto t0 = std::chrono::steady_clock::now();
+  // The series of volume fields: fields_<step>.vtu and fields.pvd, rewritten with each (so that
+  // a run stopped on the way still has a valid series).
+  std::vector<std::pair<double, std::string>> series;
+  auto write_series = [&](long step, double t) {
+    const std::string file = "fields_" + std::to_string(step) + ".vtu";
+    io::write_volume_fields(dir + "/" + file, m, q, residual.config().free_stream);
+    series.emplace_back(t, file);
+    io::write_pvd(dir + "/fields.pvd", series);
+  };
+  if (c.dynamics.fields_every > 0) write_series(0, 0.0);
   try {
     const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, [&](const run::UnsteadyRow& r) {
+      if (c.dynamics.fields_every > 0 && r.step % c.dynamics.fields_every == 0) write_series(r.step, r.t);
       hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
            << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "\n" << std::flush;
       if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
@@ -95,6 +106,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
       if (!met) s["reason"] = "trim criterion (eq. 13) not met in dynamics.max_steps";
     }
     io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
+    if (c.dynamics.fields_every > 0 && u.steps % c.dynamics.fields_every != 0) write_series(u.steps, u.t);
     std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (motion "
               << u.motion_seconds << " s): alpha " << u.alpha_deg << " deg, Cm " << u.cm
               << (met ? " (trim criterion met)" : "") << "\n";

@@ -54,7 +54,7 @@ for mode in free prescribed; do
   cat >"$work/$mode.json" <<JSON
 { "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
   "steady": { "max_iterations": 30 },
-  "dynamics": { "mode": "$mode", "max_steps": 10, "history_every": 1, "mesh_motion": "springs" } }
+  "dynamics": { "mode": "$mode", "max_steps": 10, "history_every": 1, "mesh_motion": "springs", "fields_every": 4 } }
 JSON
   check "$mode run" "$exe" run "$work/$mode.json" --out "$work/$mode"
   check "$mode: 10 steps in the summary" grep -q '"steps": 10' "$work/$mode/summary.json"
@@ -62,6 +62,9 @@ JSON
   check "$mode: motion history" test "$(wc -l <"$work/$mode/history_motion.csv")" -ge 10
 done
 check "free: incomplete" grep -q '"status": "incomplete"' "$work/free/summary.json"
+# Fields at steps 0, 4, 8 and the last (10), and a .pvd naming them all.
+check "free: field series" test "$(grep -c '<DataSet' "$work/free/fields.pvd")" = 4
+check "free: series files" test -f "$work/free/fields_10.vtu"
 
 # A short first-order steady run on the coarse capsule: it runs, writes its history and loads.
 cat >"$work/steady.json" <<JSON

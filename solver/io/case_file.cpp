@@ -201,6 +201,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.stiffness_interval = d["stiffness_interval"];
   c.dynamics.max_steps = d["max_steps"];
   c.dynamics.history_every = d["history_every"];
+  c.dynamics.fields_every = d["fields_every"];
   c.dynamics.prescribed_amplitude_deg = d["prescribed_amplitude_deg"];
   c.dynamics.prescribed_omega = d["prescribed_omega"];
   c.output.dir = r["output"]["dir"];

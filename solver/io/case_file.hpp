@@ -57,7 +57,7 @@ struct Case {
     double trim_rate_tol, trim_cm_tol;
     std::string mesh_motion, spring_model;
     int spring_iterations, stiffness_interval;
-    long max_steps, history_every;
+    long max_steps, history_every, fields_every;
     double prescribed_amplitude_deg, prescribed_omega;
   } dynamics;
   struct Output {

@@ -165,6 +165,8 @@ std::vector<SchemaKey> build() {
               "Mesh updates between stiffness updates (0: never; the note warns against too often)"),
       integer("dynamics.max_steps", 200000, 1, 100000000, "Time steps at most"),
       integer("dynamics.history_every", 10, 1, 1000000, "Steps between history rows"),
+      integer("dynamics.fields_every", 2000, 0, 100000000,
+              "Steps between volume fields of the motion (fields_<step>.vtu and fields.pvd; 0: none)"),
       num("dynamics.prescribed_amplitude_deg", 5.0, 0, 90, "Prescribed pitching: amplitude [deg]"),
       num("dynamics.prescribed_omega", 1.0, 0, 1e3, "Prescribed pitching: angular frequency [U_ref / D]",
           kExclusive),

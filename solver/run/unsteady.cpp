@@ -98,7 +98,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     out.t = t;
     out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
     out.cm = l.cm;
-    if (row && (n % c.dynamics.history_every == 0 || met))
+    const bool fields_now = c.dynamics.fields_every > 0 && (n + 1) % c.dynamics.fields_every == 0;
+    if (row && (n % c.dynamics.history_every == 0 || met || fields_now))
       row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), met, ale.gcl_residual()});
     if (met) {
       out.stopped_by = "criterion";
