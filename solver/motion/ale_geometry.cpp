@@ -29,6 +29,7 @@ void AleGeometry::begin_step() {
 void AleGeometry::restore_start() {
   mesh_.x = x_n_;
   mesh_.update_geometry();
+  volume_k_ = volume_n_;  // a retried step starts from level n's GCL volumes
 }
 
 void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, double dt) {

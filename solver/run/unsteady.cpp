@@ -54,7 +54,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     }
   };
 
-  dynamics::PitchState s{free ? 0.0 : 0.0, free ? 0.0 : amplitude * w}, s0, stage;
+  dynamics::PitchState s{0.0, free ? 0.0 : amplitude * w}, s0, stage;  // theta(0) = 0 in both modes
   double t = 0, omega_prev = 0, cm_prev = 0, motion_seconds = 0;
   flow::Loads l = loads(q, 0.0);
   rk.set_moving_mesh(&ale, [&](int k, double ck, const std::vector<flow::State>& q_in, std::vector<mesh::Vec3>& x) {
