@@ -20,7 +20,7 @@ struct HistoryRow {
   double residual_rho;  // RMS of R_rho / V
   double ca, cn, cm;
   long first_order_cells;  // cells held at first order by the positivity fallback
-  long fallback_cells;     // cells newly fallen back in this step
+  long fallback_cells;     // cells the fallback fired in during this step
   long vacuum_cells;    // cells set to the vacuum state in this step
 };
 

@@ -65,9 +65,9 @@ class RungeKutta4 {
   void set_moving_mesh(motion::AleGeometry* ale, StagePositions positions);
   // The residual of the last stage's start, R(Q^n), for convergence monitoring.
   const std::vector<flow::State>& first_stage_residual() const { return r0_; }
-  // Cells the last step newly had to compute at first order (a-posteriori fallback).
+  // Cells the a-posteriori fallback fired in during the last step (each counted once).
   long fallback_cells() const { return fallback_cells_; }
-  // Per cell, the steps in which the fallback (or the vacuum fix) fired there.
+  // Per cell, the steps in which the fallback fired there.
   const std::vector<int32_t>& fallback_steps() const { return fallback_steps_; }
   // Cells the last step set to the vacuum state.
   long vacuum_cells() const { return vacuum_cells_; }
