@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <fstream>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -11,6 +12,7 @@
 #include "bench.hpp"
 #include "mesh_step.hpp"
 #include "run_case.hpp"
+#include "study.hpp"
 #include "sweep.hpp"
 #include "verification.hpp"
 
@@ -19,6 +21,7 @@ namespace {
 struct CaseArgs {
   std::string case_path, level, out;
   long max_steps = 0;  // run only: overrides dynamics.max_steps (0: the case's)
+  bool resume = false;  // run only: continue from the output folder's checkpoint
   bool json = false;
 };
 
@@ -62,10 +65,17 @@ int cmd_run(const CaseArgs& a) {
                                                      : "free-stream speed")
             << "\n";
   const std::string dir = out_dir(a, c);
-  auto step = ft::app::run_mesh_step(c, dir, true);
-  const nlohmann::ordered_json summary = ft::app::run_case(c, step.mesh, dir, step.summary);
+  if (a.resume && !std::filesystem::exists(dir + "/checkpoint.bin")) {
+    std::cerr << "error: --resume: no " << dir << "/checkpoint.bin (nothing to resume)\n";
+    return 2;
+  }
+  ft::io::Case mesh_case = c;
+  if (a.resume) mesh_case.mesh.file = dir + "/mesh.ftm";  // the very mesh of the checkpoint
+  auto step = ft::app::run_mesh_step(mesh_case, dir, true);
+  const nlohmann::ordered_json summary = ft::app::run_case(c, step.mesh, dir, step.summary, a.resume);
   if (a.json) std::cout << summary.dump() << "\n";
-  return summary["status"] == "failed" ? 3 : 0;  // incomplete runs say why in summary.json
+  // incomplete runs say why in summary.json
+  return summary["status"] == "failed" ? 3 : summary["status"] == "interrupted" ? 4 : 0;
 }
 
 int cmd_verify(const std::string& name, const ft::verify::Options& opt, bool json) {
@@ -110,6 +120,9 @@ int main(int argc, char** argv) {
   add_case_args(run, run_args);
   run->add_option("--max-steps", run_args.max_steps, "Time steps at most, overriding dynamics.max_steps")
       ->check(CLI::PositiveNumber);
+  run->add_flag("--resume", run_args.resume,
+                "Continue the motion run from the output folder's checkpoint.bin (after a stop, a "
+                "signal or a kill), bit for bit as if it had not stopped");
   bool schema_json = false;
   auto* schema = app.add_subcommand("schema", "List every case-file key with its type and default");
   schema->add_flag("--json", schema_json, "As JSON");
@@ -123,6 +136,19 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
+
+  std::string study_path, study_out;
+  int study_parallel = 0;
+  auto* study = app.add_subcommand("study", "Run a study (the five note cases, initial angles, or three meshes with "
+                                            "Richardson extrapolation) as parallel, resumable runs");
+  study->add_option("study", study_path, "Study file (JSON), e.g. studies/five_cases.json")
+      ->required()
+      ->check(CLI::ExistingFile);
+  study->add_option("--parallel", study_parallel, "Runs at once (overrides the study's \"parallel\")")
+      ->check(CLI::PositiveNumber);
+  study->add_option("--out", study_out, "Study folder (default: the study's output.dir)");
+  bool study_json = false;
+  study->add_flag("--json", study_json, "End stdout with one line of JSON: the study table");
 
   CaseArgs sweep_args;
   std::string sweep_alpha;
@@ -157,6 +183,11 @@ int main(int argc, char** argv) {
       const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir, sweep_impulsive);
       if (sweep_args.json) std::cout << result.dump() << "\n";
       return 0;
+    }
+    if (*study) {
+      const auto result = ft::app::run_study(study_path, study_parallel, study_out);
+      if (study_json) std::cout << result.dump() << "\n";
+      return result["status"] == "interrupted" ? 4 : result["status"] == "complete" ? 0 : 1;
     }
     if (*bench) {
       const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -14,6 +16,8 @@
 namespace ft::app {
 
 namespace {
+struct Done {};  // the resumed motion has finished: on to the summary
+
 // The steady history, written as it grows (a run that fails keeps it up to the failure).
 class HistoryFile {
  public:
@@ -58,11 +62,20 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
 }
 }  // namespace
 
-// The time-accurate part of a free or prescribed run, from the steady solution in q.
+// SIGINT / SIGTERM during a motion run: checkpoint after the step and stop.
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void request_stop(int) { g_stop = 1; }
+
+// The time-accurate part of a free or prescribed run, from the steady solution in q (or from
+// dir's checkpoint).
 void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
-                const std::string& dir, nlohmann::ordered_json& s) {
-  std::ofstream hist(dir + "/history_motion.csv");
-  hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual\n" << std::setprecision(12);
+                const std::string& dir, nlohmann::ordered_json& s, bool resume) {
+  const std::string hist_path = dir + "/history_motion.csv";
+  std::ofstream hist(hist_path, resume ? std::ios::app : std::ios::trunc);
+  if (!resume)
+    hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual,inner_iterations,"
+            "inner_drop_orders\n";
+  hist << std::setprecision(17);  // a resumed run's rows compare bit for bit
   std::cout << c.dynamics.mode << " motion from alpha " << c.flow.alpha_deg << " deg (time in D / U_ref, U_ref = "
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
             << ") ...\n";
@@ -76,34 +89,82 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     series.emplace_back(t, file);
     io::write_pvd(dir + "/fields.pvd", series);
   };
-  if (c.dynamics.fields_every > 0) write_series(0, 0.0);
+  if (c.dynamics.fields_every > 0 && !resume) write_series(0, 0.0);
+  run::Checkpointing ck;
+  ck.path = dir + "/checkpoint.bin";
+  ck.every = c.dynamics.checkpoint_every;
+  ck.resume = resume;
+  ck.stop = &g_stop;
+  ck.save_extra = [&](io::CheckpointWriter& w) {  // where the history and the field series stood
+    hist.flush();
+    w.put("output.history_bytes", uint64_t(hist.tellp()));
+    std::vector<double> times;
+    std::vector<std::string> files;
+    for (const auto& [t, f] : series) times.push_back(t), files.push_back(f);
+    w.put("output.series_times", times);
+    w.put("output.series_files", files);
+  };
+  ck.load_extra = [&](io::CheckpointReader& r) {  // rows written after the checkpoint go
+    uint64_t bytes = 0;
+    r.get("output.history_bytes", bytes);
+    hist.flush();
+    std::filesystem::resize_file(hist_path, bytes);
+    std::vector<double> times;
+    std::vector<std::string> files;
+    r.get("output.series_times", times);
+    r.get("output.series_files", files);
+    series.clear();
+    for (size_t i = 0; i < times.size() && i < files.size(); ++i) series.emplace_back(times[i], files[i]);
+  };
+  g_stop = 0;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  struct RestoreSignals {
+    ~RestoreSignals() {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    }
+  } restore_signals;
   try {
     const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, [&](const run::UnsteadyRow& r) {
       if (c.dynamics.fields_every > 0 && r.step % c.dynamics.fields_every == 0) write_series(r.step, r.t);
       hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
-           << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "\n" << std::flush;
+           << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "," << r.inner_iterations
+           << "," << r.inner_drop_orders << "\n" << std::flush;
       if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
                   << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
-                  << r.dcm_dt << "  elapsed " << std::setw(7) << elapsed << " s  (" << elapsed / r.step
+                  << r.dcm_dt << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
+                  << r.inner_drop_orders << std::setprecision(6) << " orders)  elapsed " << std::setw(7) << elapsed << " s  (" << elapsed / r.step
                   << " s/step)\n" << std::flush;
       }
-    });
+    }, ck);
     const bool met = u.stopped_by == "criterion";
     s["motion"] = {{"mode", c.dynamics.mode}, {"mesh_motion", c.dynamics.mesh_motion},
                    {"stopped_by", u.stopped_by}, {"steps", u.steps}, {"physical_time", u.t},
                    {"wall_seconds", u.wall_seconds}, {"flow_seconds", u.flow_seconds},
                    {"motion_seconds", u.motion_seconds}, {"max_gcl_residual", u.max_gcl_residual},
+                   {"time_integration", c.dynamics.time_integration},
+                   {"inner_iterations_total", u.inner_iterations}, {"inner_iterations_max", u.inner_max},
+                   {"steps_inner_not_converged", u.inner_not_converged},
                    {"final_alpha_deg", u.alpha_deg}, {"final_cm", u.cm}};
     s["criterion_met"] = met;
     s["alpha_trim_deg"] = met ? nlohmann::ordered_json(u.alpha_deg) : nlohmann::ordered_json(nullptr);
     s["steps"] = u.steps;
     s["physical_time"] = u.t;
     s["wall_seconds"] = u.wall_seconds;
-    if (c.dynamics.mode == "free") {
-      s["status"] = met ? "complete" : "incomplete";
-      if (!met) s["reason"] = "trim criterion (eq. 13) not met in dynamics.max_steps";
+    s["checkpoint"] = ck.path;
+    if (u.resumed_from >= 0) s["motion"]["resumed_from_step"] = u.resumed_from;
+    s.erase("reason");
+    s["status"] = "complete";
+    if (c.dynamics.mode == "free" && !met) {
+      s["status"] = "incomplete";
+      s["reason"] = "trim criterion (eq. 13) not met in dynamics.max_steps";
+    }
+    if (u.stopped_by == "interrupted") {
+      s["status"] = "interrupted";
+      s["reason"] = "stopped by a signal after step " + std::to_string(u.steps) + "; continue with --resume";
     }
     io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
     if (c.dynamics.fields_every > 0 && u.steps % c.dynamics.fields_every != 0) write_series(u.steps, u.t);
@@ -113,12 +174,21 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   } catch (const run::MeshInverted& e) {
     s["status"] = "failed";
     s["reason"] = e.what();
+  } catch (const io::CheckpointError& e) {
+    s["status"] = "failed";
+    s["reason"] = e.what();
   }
 }
 
 nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const std::string& dir,
-                                const nlohmann::ordered_json& mesh_summary) {
+                                const nlohmann::ordered_json& mesh_summary, bool resume) {
   nlohmann::ordered_json s;
+  if (resume) {  // the steady start's summary, written before the motion began
+    std::ifstream in(dir + "/summary.json");
+    if (!in) throw std::runtime_error("--resume: no " + dir + "/summary.json (nothing to resume)");
+    s = nlohmann::ordered_json::parse(in);
+    if (!s.contains("steady")) throw std::runtime_error("--resume: " + dir + "/summary.json has no steady start");
+  }
   s["case"] = c.source;
   s["reference_velocity"] = c.flow.reference_velocity;
   s["cells"] = m.n_cells();
@@ -126,8 +196,13 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
   {
     flow::Residual residual(moving, run::flow_config_from_case(c));
     std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
-    std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
     try {
+      if (resume) {
+        std::cout << "resuming the " << c.dynamics.mode << " motion from " << dir << "/checkpoint.bin\n";
+        run_motion(c, residual, moving, q, dir, s, true);
+        throw Done{};
+      }
+      std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
       HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
       const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
         history.write(h);
@@ -156,7 +231,13 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
       s["status"] = r.stopped_by == "max_iterations" ? "incomplete" : "complete";
       if (r.stopped_by == "max_iterations") s["reason"] = "not converged in steady.max_iterations";
-      if (c.dynamics.mode != "fixed") run_motion(c, residual, moving, q, dir, s);
+      if (c.dynamics.mode != "fixed") {
+        s["status"] = "running";  // what --resume reads if this process is killed
+        s["mesh"] = mesh_summary;
+        std::ofstream(dir + "/summary.json") << s.dump(2) << "\n";
+        run_motion(c, residual, moving, q, dir, s, false);
+      }
+    } catch (const Done&) {
     } catch (const timestep::NonPhysicalState& e) {
       s["status"] = "failed";
       s["reason"] = e.what();

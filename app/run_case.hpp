@@ -9,9 +9,11 @@
 
 namespace ft::app {
 
-// Writes history.csv and summary.json into dir; returns the summary (status "complete" or
-// "incomplete" with a reason).
+// Writes history.csv and summary.json into dir; returns the summary (status "complete",
+// "incomplete" or "failed" with a reason, or "interrupted" by SIGINT/SIGTERM after a
+// checkpoint). resume: continue the motion run whose checkpoint.bin and summary.json are in
+// dir (the steady start is not repeated).
 nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const std::string& dir,
-                                const nlohmann::ordered_json& mesh_summary);
+                                const nlohmann::ordered_json& mesh_summary, bool resume = false);
 
 }  // namespace ft::app

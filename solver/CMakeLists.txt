@@ -7,11 +7,13 @@ add_library(ft_core
   io/case_schema.cpp
   io/case_file.cpp
   io/native_mesh.cpp
+  io/checkpoint.cpp
   flow/flux.cpp
   flow/residual.cpp
   flow/reconstruction.cpp
   flow/loads.cpp
   time/runge_kutta.cpp
+  time/dual_time.cpp
   motion/spring_analogy.cpp
   motion/ale_geometry.cpp
   run/steady.cpp

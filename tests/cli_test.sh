@@ -66,6 +66,63 @@ check "free: incomplete" grep -q '"status": "incomplete"' "$work/free/summary.js
 check "free: field series" test "$(grep -c '<DataSet' "$work/free/fields.pvd")" = 4
 check "free: series files" test -f "$work/free/fields_10.vtu"
 
+# The note's explicit scheme runs too.
+cat >"$work/explicit.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 30 },
+  "dynamics": { "mode": "free", "time_integration": "explicit", "max_steps": 10, "fields_every": 0 } }
+JSON
+check "explicit free run" "$exe" run "$work/explicit.json" --out "$work/explicit"
+check "explicit: 10 steps" grep -q '"steps": 10' "$work/explicit/summary.json"
+
+# Checkpoints: a run stopped by --max-steps, killed with SIGKILL, or stopped by SIGTERM and then
+# resumed writes the same motion history, bit for bit, as the uninterrupted run.
+cat >"$work/ck.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 30 },
+  "dynamics": { "mode": "free", "max_steps": 12, "inner_iterations": 4, "checkpoint_every": 3, "fields_every": 5 } }
+JSON
+rows() { if [ -f "$1" ]; then wc -l <"$1"; else echo 0; fi; }
+check "checkpoint: uninterrupted run" "$exe" run "$work/ck.json" --out "$work/ck_a"
+check "checkpoint: run to step 7" "$exe" run "$work/ck.json" --out "$work/ck_b" --max-steps 7
+check "checkpoint: resume to 12" "$exe" run "$work/ck.json" --out "$work/ck_b" --resume
+check "checkpoint: --max-steps then --resume, same history" cmp "$work/ck_a/history_motion.csv" "$work/ck_b/history_motion.csv"
+"$exe" run "$work/ck.json" --out "$work/ck_c" >"$work/ck_c.log" 2>&1 &
+pid=$!
+while [ "$(rows "$work/ck_c/history_motion.csv")" -lt 9 ] && kill -0 $pid 2>/dev/null; do sleep 0.1; done
+kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+check "checkpoint: resume after SIGKILL" "$exe" run "$work/ck.json" --out "$work/ck_c" --resume
+check "checkpoint: SIGKILL then --resume, same history" cmp "$work/ck_a/history_motion.csv" "$work/ck_c/history_motion.csv"
+"$exe" run "$work/ck.json" --out "$work/ck_d" >"$work/ck_d.log" 2>&1 &
+pid=$!
+while [ "$(rows "$work/ck_d/history_motion.csv")" -lt 5 ] && kill -0 $pid 2>/dev/null; do sleep 0.1; done
+kill -TERM $pid 2>/dev/null; wait $pid; rc=$?
+if [ "$rc" = 4 ] || grep -q '"criterion_met"' "$work/ck_d/summary.json"; then passes=$((passes + 1)); else
+  fails=$((fails + 1)); echo "FAIL: SIGTERM: exit $rc, wanted 4"; fi
+check "checkpoint: resume after SIGTERM" "$exe" run "$work/ck.json" --out "$work/ck_d" --resume
+check "checkpoint: SIGTERM then --resume, same history" cmp "$work/ck_a/history_motion.csv" "$work/ck_d/history_motion.csv"
+check "checkpoint: same field series" cmp "$work/ck_a/fields.pvd" "$work/ck_d/fields.pvd"
+sed 's/"mode": "free"/"mode": "free", "time_integration": "explicit"/' "$work/ck.json" >"$work/ck_explicit.json"
+"$exe" run "$work/ck_explicit.json" --out "$work/ck_a" --resume >"$work/out" 2>&1; rc=$?
+if [ "$rc" = 3 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: resume of another scheme: exit $rc, wanted 3"; fi
+check "checkpoint mismatch named" grep -q "a checkpoint of a 'dual_time free springs' run" "$work/ck_a/summary.json"
+expect_error "resume without a run" 2 'nothing to resume' "$exe" run "$work/ck.json" --out "$work/none" --resume
+
+# A study: two initial angles in parallel processes; run again, it keeps what finished.
+cat >"$work/study_base.json" <<JSON
+{ "name": "base", "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 20 }, "dynamics": { "mode": "free", "max_steps": 4, "inner_iterations": 2, "fields_every": 0 } }
+JSON
+echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angles_deg\": [10, 20], \"parallel\": 2 }" >"$work/study.json"
+"$exe" study "$work/study.json" --out "$work/study" >"$work/out" 2>&1
+check "study: two runs in the table" test "$(grep -c '"run": "base_alpha' "$work/study/study.json")" = 2
+check "study: the runs' own folders" test -f "$work/study/base_alpha20/summary.json"
+"$exe" study "$work/study.json" --out "$work/study" >"$work/out" 2>&1
+check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/out"
+echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angle_deg\": [10] }" >"$work/study_typo.json"
+expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \
+  "$exe" study "$work/study_typo.json" --out "$work/study_typo"
+
 # A short first-order steady run on the coarse capsule: it runs, writes its history and loads.
 cat >"$work/steady.json" <<JSON
 { "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },

@@ -3,6 +3,8 @@
 //   (a) whole-mesh rotation, theta(t) = 10 deg sin(omega t) about the centre of gravity;
 //   (b) the body pitching the same way, the interior following by the note's spring analogy;
 //   (c) a smooth non-rigid deformation of the interior (body and far field fixed).
+// each with the note's explicit scheme and with dual time stepping (BDF2; steps ten times as
+// long, a tenth as many, five pseudo-time iterations each).
 // After `steps` global time steps the largest relative deviation from the free stream must be
 // at most 1e-12; with the GCL treatment switched off (face speeds from the mean vertex velocity at
 // the stage's geometry, volumes from the moved cells) it must deviate by at least 1e-6 (negative
@@ -17,6 +19,7 @@
 #include "motion/ale_geometry.hpp"
 #include "motion/rigid_motion.hpp"
 #include "motion/spring_analogy.hpp"
+#include "time/dual_time.hpp"
 #include "time/runge_kutta.hpp"
 #include "verification.hpp"
 
@@ -32,28 +35,43 @@ struct MovingRun {
 // Positions of every node at time t, for one kind of motion.
 using Motion = std::function<void(double t, std::vector<mesh::Vec3>& x)>;
 
-MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, long steps, double& dt_out) {
+// The explicit scheme (steps of the CFL condition's dt) or dual time stepping (steps of
+// kDualFactor dt, kDualIterations pseudo-time iterations each; steps / kDualFactor of them, so
+// the motion covers the same time).
+constexpr int kDualFactor = 10, kDualIterations = 5;
+
+MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, bool dual, long steps, double dt_cfl) {
   flow::FlowConfig cfg;
   cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
   cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
   cfg.order = 2;
   flow::Residual residual(m, cfg);
   motion::AleGeometry ale(m, gcl);
-  timestep::RungeKutta4 rk(residual);
   const flow::State ref = cfg.free_stream.state();
   std::vector<flow::State> q(size_t(m.n_cells()), ref);
-  std::vector<double> lambda(q.size()), dt(q.size());
-  timestep::time_steps(residual, q, 0.8, false, lambda, dt);
-  dt_out = dt[0];
+  std::vector<double> dt(q.size(), dt_cfl);
   double t = 0;
   MovingRun out;
-  rk.set_moving_mesh(&ale, [&](int, double c, const std::vector<flow::State>&, std::vector<mesh::Vec3>& x) {
-    motion(t + c * dt[0], x);
-  });
-  for (long s = 0; s < steps; ++s) {
-    rk.step(q, dt, s);
-    t += dt[0];
-    out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+  if (dual) {
+    // inner_orders 16: every step takes all its iterations (a uniform flow starts converged)
+    timestep::DualTime stepper(residual, ale, {kDualFactor * dt_cfl, 0.8, kDualIterations, 16.0});
+    std::vector<mesh::Vec3> x;
+    for (long s = 0; s < steps / kDualFactor; ++s) {
+      t += kDualFactor * dt_cfl;
+      motion(t, x);
+      stepper.step(q, x, s);
+      out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+    }
+  } else {
+    timestep::RungeKutta4 rk(residual);
+    rk.set_moving_mesh(&ale, [&](int, double c, const std::vector<flow::State>&, std::vector<mesh::Vec3>& x) {
+      motion(t + c * dt[0], x);
+    });
+    for (long s = 0; s < steps; ++s) {
+      rk.step(q, dt, s);
+      t += dt[0];
+      out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+    }
   }
   for (const auto& c : q)
     for (int k = 0; k < 5; ++k)
@@ -109,23 +127,25 @@ nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only) {
   nlohmann::ordered_json out{{"name", name}, {"level", level}, {"cells", m0.n_cells()}, {"steps", steps},
                              {"dt", dt}, {"threshold", threshold}};
   double worst = 0, worst_off = 1e300, worst_gcl = 0;
-  for (auto& [label, motion] : motions) {
-    double dt_run = 0;
-    const MovingRun on = run_moving(m0, motion, true, steps, dt_run);
-    worst = std::max(worst, on.max_rel_deviation);
-    worst_gcl = std::max(worst_gcl, on.max_gcl_residual);
-    nlohmann::ordered_json row{{"motion", label}, {"max_rel_deviation", on.max_rel_deviation},
-                               {"max_gcl_residual", on.max_gcl_residual}};
-    std::cout << "  " << label << ": max relative deviation " << on.max_rel_deviation << ", GCL residual "
-              << on.max_gcl_residual;
-    if (!gcl_only) {
-      const MovingRun off = run_moving(m0, motion, false, steps, dt_run);
-      worst_off = std::min(worst_off, off.max_rel_deviation);
-      row["max_rel_deviation_gcl_off"] = off.max_rel_deviation;
-      std::cout << "; GCL off: " << off.max_rel_deviation;
+  for (const bool dual : {false, true}) {
+    const std::string scheme = dual ? "dual time (BDF2)" : "explicit";
+    for (auto& [label, motion] : motions) {
+      const MovingRun on = run_moving(m0, motion, true, dual, steps, dt);
+      worst = std::max(worst, on.max_rel_deviation);
+      worst_gcl = std::max(worst_gcl, on.max_gcl_residual);
+      nlohmann::ordered_json row{{"scheme", scheme}, {"motion", label}, {"max_rel_deviation", on.max_rel_deviation},
+                                 {"max_gcl_residual", on.max_gcl_residual}};
+      std::cout << "  " << scheme << ", " << label << ": max relative deviation " << on.max_rel_deviation
+                << ", GCL residual " << on.max_gcl_residual;
+      if (!gcl_only) {
+        const MovingRun off = run_moving(m0, motion, false, dual, steps, dt);
+        worst_off = std::min(worst_off, off.max_rel_deviation);
+        row["max_rel_deviation_gcl_off"] = off.max_rel_deviation;
+        std::cout << "; GCL off: " << off.max_rel_deviation;
+      }
+      std::cout << "\n" << std::flush;
+      out["motions"].push_back(row);
     }
-    std::cout << "\n" << std::flush;
-    out["motions"].push_back(row);
   }
   out["max_gcl_residual"] = worst_gcl;
   if (gcl_only) {

@@ -25,5 +25,7 @@ nlohmann::ordered_json sphere(const Options& opt);
 // Free stream on moving meshes (three motions, GCL on and off); gcl_only: the GCL residual alone.
 nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only);
 nlohmann::ordered_json deformation_limit(const Options& opt);
+// Observed temporal order of the dual-time scheme under prescribed pitching.
+nlohmann::ordered_json temporal_order(const Options& opt);
 
 }  // namespace ft::verify

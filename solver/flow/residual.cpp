@@ -210,6 +210,19 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
   if (freeze_state_ == Freeze::Recording && config_.order == 2) freeze_state_ = Freeze::Frozen;
 }
 
+void Residual::save(io::CheckpointWriter& w) const {
+  w.put("residual.first_order_cell", first_order_cell_);
+  w.put("residual.first_order_count", first_order_count_);
+}
+
+void Residual::load(io::CheckpointReader& r) {
+  r.get("residual.first_order_cell", first_order_cell_);  // empty until a first fallback
+  if (!first_order_cell_.empty() && first_order_cell_.size() != size_t(mesh_.n_cells()))
+    throw io::CheckpointError(r.path() + ": first-order flags for " + std::to_string(first_order_cell_.size()) +
+                              " cells, the mesh has " + std::to_string(mesh_.n_cells()));
+  r.get("residual.first_order_count", first_order_count_);
+}
+
 void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double>& p) {
   const mesh::Index ni = mesh_.n_interior_faces;
   p.resize(size_t(mesh_.n_boundary_faces()));

@@ -14,6 +14,7 @@
 #include <functional>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "flux.hpp"
 #include "gas.hpp"
 #include "reconstruction.hpp"
@@ -97,6 +98,12 @@ class Residual {
   // falling where the minmod switch would otherwise chatter (a stall at two to three orders).
   void freeze_limiter();
   bool limiter_frozen() const { return freeze_state_ == Freeze::Frozen; }
+  // Back to the live limiter: a time-accurate run after a steady start (its shocks move).
+  void unfreeze_limiter() { freeze_state_ = Freeze::Off; }
+
+  // Checkpoint: the cells held at first order (the rest is rebuilt from the mesh and the state).
+  void save(io::CheckpointWriter& w) const;
+  void load(io::CheckpointReader& r);
 
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }

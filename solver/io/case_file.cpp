@@ -192,6 +192,10 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.mode = d["mode"];
   c.dynamics.inertia = d["inertia"];
   c.dynamics.damping = d["damping"];
+  c.dynamics.time_integration = d["time_integration"];
+  c.dynamics.time_step = d["time_step"];
+  c.dynamics.inner_iterations = d["inner_iterations"];
+  c.dynamics.inner_orders = d["inner_orders"];
   c.dynamics.trim_window = d["trim_window"];
   c.dynamics.trim_rate_tol = d["trim_rate_tol"];
   c.dynamics.trim_cm_tol = d["trim_cm_tol"];
@@ -202,8 +206,10 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.max_steps = d["max_steps"];
   c.dynamics.history_every = d["history_every"];
   c.dynamics.fields_every = d["fields_every"];
+  c.dynamics.checkpoint_every = d["checkpoint_every"];
   c.dynamics.prescribed_amplitude_deg = d["prescribed_amplitude_deg"];
   c.dynamics.prescribed_omega = d["prescribed_omega"];
+  c.dynamics.prescribed_shape = d["prescribed_shape"];
   c.output.dir = r["output"]["dir"];
   return c;
 }

@@ -53,12 +53,17 @@ struct Case {
   struct Dynamics {
     std::string mode;
     double inertia, damping;
+    std::string time_integration;
+    double time_step;
+    int inner_iterations;
+    double inner_orders;
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
     std::string mesh_motion, spring_model;
     int spring_iterations, stiffness_interval;
-    long max_steps, history_every, fields_every;
+    long max_steps, history_every, fields_every, checkpoint_every;
     double prescribed_amplitude_deg, prescribed_omega;
+    std::string prescribed_shape;
   } dynamics;
   struct Output {
     std::string dir;

@@ -152,6 +152,13 @@ std::vector<SchemaKey> build() {
       num("dynamics.inertia", 0.1, 0, 1e6, "Pitch inertia I_z [rho D^5]", kExclusive),
       num("dynamics.damping", 0.03, 0, 1e6,
           "Artificial damping c, T_z = -c omega [rho U_ref D^4]"),
+      choice("dynamics.time_integration", "dual_time", {"dual_time", "explicit"},
+             "Time-accurate scheme: BDF2 with pseudo-time iterations (large steps), or the note's "
+             "explicit four-stage Runge-Kutta with a global CFL step"),
+      num("dynamics.time_step", 0.05, 0, 1e3, "dual_time: physical time step [D / U_ref]", kExclusive),
+      integer("dynamics.inner_iterations", 40, 1, 100000, "dual_time: pseudo-time iterations per step at most"),
+      num("dynamics.inner_orders", 2.0, 0, 16,
+          "dual_time: a step's iterations stop when the unsteady residual has fallen this many orders"),
       integer("dynamics.trim_window", 500, 1, 1000000, "Steps n of the trim criterion (eq. 13)"),
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),
@@ -164,10 +171,16 @@ std::vector<SchemaKey> build() {
       integer("dynamics.stiffness_interval", 20, 0, 1000000,
               "Mesh updates between stiffness updates (0: never; the note warns against too often)"),
       integer("dynamics.max_steps", 200000, 1, 100000000, "Time steps at most"),
-      integer("dynamics.history_every", 10, 1, 1000000, "Steps between history rows"),
+      integer("dynamics.checkpoint_every", 50, 0, 100000000,
+              "Steps between checkpoints of a motion run (checkpoint.bin; also at the end and on "
+              "SIGINT/SIGTERM; `freetrim run --resume` continues from it; 0: only then)"),
+      integer("dynamics.history_every", 1, 1, 1000000, "Steps between history rows"),
       integer("dynamics.fields_every", 2000, 0, 100000000,
               "Steps between volume fields of the motion (fields_<step>.vtu and fields.pvd; 0: none)"),
       num("dynamics.prescribed_amplitude_deg", 5.0, 0, 90, "Prescribed pitching: amplitude [deg]"),
+      choice("dynamics.prescribed_shape", "sine", {"sine", "smooth_start"},
+             "Prescribed pitching: theta = A sin(omega t), or A (1 - cos(omega t))^2 / 4, whose "
+             "rate and acceleration start at zero (a start from rest without an impulse)"),
       num("dynamics.prescribed_omega", 1.0, 0, 1e3, "Prescribed pitching: angular frequency [U_ref / D]",
           kExclusive),
 

@@ -1,6 +1,7 @@
 #include "ale_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ft::motion {
@@ -21,15 +22,23 @@ AleGeometry::AleGeometry(mesh::TetMesh& m, bool gcl)
       face_speed_(size_t(m.n_faces()), 0.0), swept_(size_t(m.n_faces()), 0.0) {}
 
 void AleGeometry::begin_step() {
+  // The level that was n becomes n-1 (for BDF2); the first step has none.
+  has_previous_ = started_;
+  started_ = true;
+  x_prev_.swap(x_n_);
+  volume_prev_.swap(volume_n_);
+  swept_prev_.swap(swept_);
   x_n_ = mesh_.x;
   volume_n_ = volume_k_;  // the GCL volumes carry on from step to step
   if (!gcl_) volume_n_ = mesh_.volume;
+  swept_.assign(size_t(mesh_.n_faces()), 0.0);
 }
 
 void AleGeometry::restore_start() {
   mesh_.x = x_n_;
   mesh_.update_geometry();
   volume_k_ = volume_n_;  // a retried step starts from level n's GCL volumes
+  started_ = false;       // and, having lost level n-1 to begin_step, is a backward-Euler step
 }
 
 void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, double dt) {
@@ -40,7 +49,7 @@ void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, dou
   node_velocity_.resize(m.x.size());
 #pragma omp parallel for schedule(static)
   for (mesh::Index n = 0; n < m.n_nodes(); ++n) node_velocity_[n] = (m.x[n] - x_n_[n]) / tau;
-  const mesh::Index nf = m.n_faces(), nc = m.n_cells();
+  const mesh::Index nf = m.n_faces();
 #pragma omp parallel for schedule(static)
   for (mesh::Index f = 0; f < nf; ++f) {
     const auto& fn = m.face_nodes[f];
@@ -53,6 +62,41 @@ void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, dou
       face_speed_[f] = tau > 0 ? v.dot(m.face_area[f]) / area : 0.0;
     }
   }
+  update_volumes();
+}
+
+void AleGeometry::to_level(const std::vector<mesh::Vec3>& x_next, double dt, bool bdf2) {
+  mesh::TetMesh& m = mesh_;
+  bdf2_now_ = bdf2 && has_previous_;
+  m.x = x_next;
+  m.update_geometry();
+  node_velocity_.resize(m.x.size());
+  // The wall's velocity: the same difference formula as the flow's time derivative.
+#pragma omp parallel for schedule(static)
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n)
+    node_velocity_[n] = bdf2_now_ ? mesh::Vec3((3.0 * m.x[n] - 4.0 * x_n_[n] + x_prev_[n]) / (2.0 * dt))
+                                  : mesh::Vec3((m.x[n] - x_n_[n]) / dt);
+  const mesh::Index nf = m.n_faces();
+#pragma omp parallel for schedule(static)
+  for (mesh::Index f = 0; f < nf; ++f) {
+    const auto& fn = m.face_nodes[f];
+    const double area = m.face_area[f].norm();
+    if (gcl_) {
+      swept_[f] = swept_volume(x_n_[fn[0]], x_n_[fn[1]], x_n_[fn[2]], m.x[fn[0]], m.x[fn[1]], m.x[fn[2]]);
+      const double rate = bdf2_now_ ? (1.5 * swept_[f] - 0.5 * swept_prev_[f]) / dt : swept_[f] / dt;
+      face_speed_[f] = rate / area;
+    } else {  // naive: the mean vertex velocity of the difference formula at this geometry
+      const mesh::Vec3 v = (node_velocity_[fn[0]] + node_velocity_[fn[1]] + node_velocity_[fn[2]]) / 3.0;
+      face_speed_[f] = v.dot(m.face_area[f]) / area;
+    }
+  }
+  update_volumes();
+  if (!bdf2_now_) volume_prev_ = volume_n_;  // unused by backward Euler; keep it defined
+}
+
+void AleGeometry::update_volumes() {
+  const mesh::TetMesh& m = mesh_;
+  const mesh::Index nc = m.n_cells();
   double worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst)
   for (mesh::Index cell = 0; cell < nc; ++cell) {
@@ -66,6 +110,40 @@ void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, dou
     worst = std::max(worst, std::abs(v - m.volume[cell]) / m.volume[cell]);
   }
   gcl_residual_ = worst;
+}
+
+void AleGeometry::save(io::CheckpointWriter& w) const {
+  w.put("ale.x", mesh_.x);
+  w.put("ale.x_n", x_n_);
+  w.put("ale.x_prev", x_prev_);
+  w.put("ale.node_velocity", node_velocity_);
+  w.put("ale.volume_n", volume_n_);
+  w.put("ale.volume_k", volume_k_);
+  w.put("ale.volume_prev", volume_prev_);
+  w.put("ale.face_speed", face_speed_);
+  w.put("ale.swept", swept_);
+  w.put("ale.swept_prev", swept_prev_);
+  w.put("ale.flags", std::array<char, 3>{char(started_), char(has_previous_), char(bdf2_now_)});
+  w.put("ale.gcl_residual", gcl_residual_);
+}
+
+void AleGeometry::load(io::CheckpointReader& r) {
+  const long nn = mesh_.n_nodes(), nc = mesh_.n_cells(), nf = mesh_.n_faces();
+  r.get("ale.x", mesh_.x, nn);
+  mesh_.update_geometry();
+  r.get("ale.x_n", x_n_, nn);
+  r.get("ale.x_prev", x_prev_);
+  r.get("ale.node_velocity", node_velocity_);
+  r.get("ale.volume_n", volume_n_, nc);
+  r.get("ale.volume_k", volume_k_, nc);
+  r.get("ale.volume_prev", volume_prev_);
+  r.get("ale.face_speed", face_speed_, nf);
+  r.get("ale.swept", swept_, nf);
+  r.get("ale.swept_prev", swept_prev_);
+  std::array<char, 3> flags{};
+  r.get("ale.flags", flags);
+  started_ = flags[0], has_previous_ = flags[1], bdf2_now_ = flags[2];
+  r.get("ale.gcl_residual", gcl_residual_);
 }
 
 }  // namespace ft::motion

@@ -15,10 +15,19 @@
 // V^k - V^n. That V^k equals the moved tetrahedron's volume to round-off is the discrete GCL
 // (gcl_residual()).
 //
+// Dual time stepping (BDF2, run/unsteady.hpp) moves the mesh once per step, x^n -> x^(n+1), and
+// its physical time derivative is (3 V^(n+1) Q^(n+1) - 4 V^n Q^n + V^(n-1) Q^(n-1)) / (2 dt). The
+// face speeds that keep the GCL of that scheme exact are (Koobus & Farhat, CMAME 170, 1999)
+//   a_t |S_f| = (3/2 dV_f^(n,n+1) - 1/2 dV_f^(n-1,n)) / dt,
+// for then the faces of a cell sum to exactly (3 V^(n+1) - 4 V^n + V^(n-1)) / (2 dt) with the
+// V^(n+1) = V^n + sum of +-dV_f^(n,n+1) above; the first step (or bdf2 = false) is backward Euler,
+// a_t |S_f| = dV_f^(n,n+1) / dt.
+//
 // The negative control (gcl = false) does what a naive code does: a_t from the mean vertex
 // velocity at the stage's geometry alone, and the moved tetrahedra's volumes.
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace ft::motion {
@@ -38,6 +47,14 @@ class AleGeometry {
   // speeds a_t and the stage volumes V^k.
   void to_stage(const std::vector<mesh::Vec3>& x_stage, double c, double dt);
 
+  // Dual time stepping: move the mesh to x^(n+1) for a BDF2 step of dt (backward Euler if
+  // bdf2 is false or this is the first step); the volumes are then V^(n-1) (volume_previous),
+  // V^n (volume_start) and V^(n+1) (volume_stage). Call begin_step() first.
+  void to_level(const std::vector<mesh::Vec3>& x_next, double dt, bool bdf2);
+  const std::vector<double>& volume_previous() const { return volume_prev_; }
+  // Whether the last to_level() was a BDF2 step (it had a level n-1).
+  bool bdf2_step() const { return bdf2_now_; }
+
   // Back to x^n (a failed step).
   void restore_start();
   // Mean node velocity over the current stage, (x^k - x^n) / (c dt): for the moving wall.
@@ -50,12 +67,17 @@ class AleGeometry {
   // max over cells of |V^k - V(x^k)| / V(x^k) at the last stage: the discrete GCL.
   double gcl_residual() const { return gcl_residual_; }
   bool gcl() const { return gcl_; }
+  // Checkpoint: the levels n and n-1 and the mesh as it is (load moves the mesh there).
+  void save(io::CheckpointWriter& w) const;
+  void load(io::CheckpointReader& r);
 
  private:
   mesh::TetMesh& mesh_;
   bool gcl_;
-  std::vector<mesh::Vec3> x_n_, node_velocity_;
-  std::vector<double> volume_n_, volume_k_, face_speed_, swept_;
+  void update_volumes();  // V^k = V^n + swept volumes, and the GCL residual
+  std::vector<mesh::Vec3> x_n_, x_prev_, node_velocity_;
+  std::vector<double> volume_n_, volume_k_, volume_prev_, face_speed_, swept_, swept_prev_;
+  bool started_ = false, has_previous_ = false, bdf2_now_ = false;
   double gcl_residual_ = 0;
 };
 

@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "io/checkpoint.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace ft::motion {
@@ -42,6 +43,9 @@ class SpringAnalogy {
   int jacobi_iterations() const { return iterations_; }
   // Recompute the stiffness from positions x (the solves do so every stiffness_interval).
   void update_stiffness(const std::vector<mesh::Vec3>& x);
+  // Checkpoint: the warm start (displacements), the stiffness and the solve count.
+  void save(io::CheckpointWriter& w) const;
+  void load(io::CheckpointReader& r);
 
  private:
   void jacobi();
@@ -49,7 +53,7 @@ class SpringAnalogy {
   const mesh::TetMesh& mesh_;
   SpringModel model_;
   int iterations_, interval_, solves_ = 0;
-  std::vector<mesh::Vec3> x0_, d_, d_next_;
+  std::vector<mesh::Vec3> x0_, d_, d_next_, x_now_;
   std::vector<char> kind_;                       // 0 free, 1 moving, 2 fixed
   std::vector<char> near_body_edge_;             // edge of a cell touching the moving boundary
   std::vector<mesh::Index> node_edge_offset_, node_edge_, node_other_;  // CSR node -> (edge, other node)
@@ -61,9 +65,13 @@ void SpringAnalogy::deform(const BodyDisplacement& d_body, std::vector<mesh::Vec
   const mesh::Index n = mesh_.n_nodes();
   static_assert(std::is_same_v<std::decay_t<decltype(d_body(x0_[0]))>, mesh::Vec3>,
                 "d_body must return mesh::Vec3 (see above)");
+  if (interval_ > 0 && solves_ > 0 && solves_ % interval_ == 0) {  // at the last solve's positions
+    x_now_.resize(size_t(n));
+    for (mesh::Index i = 0; i < n; ++i) x_now_[i] = x0_[i] + d_[i];
+    update_stiffness(x_now_);
+  }
   for (mesh::Index i = 0; i < n; ++i)
     if (kind_[i] == 1) d_[i] = d_body(x0_[i]);
-  if (interval_ > 0 && solves_ > 0 && solves_ % interval_ == 0) update_stiffness(x);
   ++solves_;
   jacobi();
   x.resize(size_t(n));

@@ -1,14 +1,18 @@
 #include "unsteady.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+
+#include "io/checkpoint.hpp"
 
 #include "dynamics/pitch.hpp"
 #include "flow/loads.hpp"
 #include "motion/ale_geometry.hpp"
 #include "motion/rigid_motion.hpp"
 #include "motion/spring_analogy.hpp"
+#include "time/dual_time.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::run {
@@ -20,7 +24,8 @@ double since(clock::time_point t0) { return std::chrono::duration<double>(clock:
 }  // namespace
 
 UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
-                            const io::Case& c, const std::function<void(const UnsteadyRow&)>& row) {
+                            const io::Case& c, const std::function<void(const UnsteadyRow&)>& row,
+                            const Checkpointing& checkpoints) {
   const auto t_start = clock::now();
   const auto& fs = residual.config().free_stream;
   const mesh::Vec3 cg = c.geometry.center_of_gravity;
@@ -33,7 +38,6 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   motion::SpringAnalogy springs(m, motion::spring_model_from_name(c.dynamics.spring_model), mesh::kBody,
                                 c.dynamics.spring_iterations, c.dynamics.stiffness_interval);
   motion::AleGeometry ale(m);
-  timestep::RungeKutta4 rk(residual);
   std::vector<double> p_wall, lambda(q.size()), dt(q.size());
 
   // Loads of state s on the mesh as it is: Cm (about the centre of gravity, invariant under the
@@ -54,35 +58,95 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     }
   };
 
-  dynamics::PitchState s{0.0, free ? 0.0 : amplitude * w}, s0, stage;  // theta(0) = 0 in both modes
-  double t = 0, omega_prev = 0, cm_prev = 0, motion_seconds = 0;
+  const bool smooth = c.dynamics.prescribed_shape == "smooth_start";
+  auto prescribed = [&](double tk) {
+    const double sn = std::sin(w * tk), cs = std::cos(w * tk);
+    if (smooth) return dynamics::PitchState{0.25 * amplitude * (1 - cs) * (1 - cs), 0.5 * amplitude * w * (1 - cs) * sn};
+    return dynamics::PitchState{amplitude * sn, amplitude * w * cs};
+  };
+  dynamics::PitchState s = free ? dynamics::PitchState{0.0, 0.0} : prescribed(0.0);  // theta(0) = 0 in all modes
+  double t = 0, motion_seconds = 0;
   flow::Loads l = loads(q, 0.0);
-  rk.set_moving_mesh(&ale, [&](int k, double ck, const std::vector<flow::State>& q_in, std::vector<mesh::Vec3>& x) {
-    const auto t0 = clock::now();
-    if (k == 0) {
-      s0 = s;
-      omega_prev = s.omega;
-      cm_prev = l.cm;
-    } else if (free) {
-      cm_prev = loads(q_in, stage.theta).cm;  // the moment of stage k-1
-      omega_prev = stage.omega;
-    }
-    if (free) {
-      stage = dynamics::pitch_stage(s0, ck, dt[0], cm_prev, omega_prev, pitch);
-    } else {
-      const double tk = t + ck * dt[0];
-      stage = {amplitude * std::sin(w * tk), amplitude * w * std::cos(w * tk)};
-    }
-    place(stage.theta, x);
-    motion_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-  });
   dynamics::TrimCriterion criterion(c.dynamics.trim_window, c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol);
   UnsteadyResult out;
-  for (long n = 0; n < c.dynamics.max_steps; ++n) {
-    timestep::time_steps(residual, q, c.flow.cfl, false, lambda, dt);
-    rk.step(q, dt, n);
-    s = stage;  // the last stage (c = 1) is the new level
-    t += dt[0];
+  residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
+
+  // Checkpoints: the run's own state, then the scheme's (`scheme`), then the caller's.
+  const std::string kind = c.dynamics.time_integration + " " + c.dynamics.mode + " " + c.dynamics.mesh_motion;
+  double seconds_before = 0;  // wall and motion seconds of the runs before a resume
+  auto write_checkpoint = [&](long steps_done, const std::function<void(io::CheckpointWriter&)>& scheme) {
+    if (checkpoints.path.empty()) return;
+    io::CheckpointWriter wr(checkpoints.path);
+    wr.put("run.kind", kind);
+    wr.put("run.cells", long(m.n_cells()));
+    wr.put("run.step", steps_done);
+    wr.put("run.t", t);
+    wr.put("run.pitch", s);
+    std::vector<double> ct, ccm;
+    criterion.samples(ct, ccm);
+    wr.put("run.criterion_t", ct);
+    wr.put("run.criterion_cm", ccm);
+    wr.put("run.criterion_rate", criterion.rate());
+    wr.put("run.counters", std::array<long, 3>{out.inner_iterations, long(out.inner_max), out.inner_not_converged});
+    wr.put("run.max_gcl_residual", out.max_gcl_residual);
+    wr.put("run.seconds", std::array<double, 2>{seconds_before + since(t_start), motion_seconds});
+    wr.put("run.q", q);
+    ale.save(wr);
+    springs.save(wr);
+    scheme(wr);
+    if (checkpoints.save_extra) checkpoints.save_extra(wr);
+    wr.commit();
+  };
+  auto read_checkpoint = [&](const std::function<void(io::CheckpointReader&)>& scheme) -> long {
+    io::CheckpointReader rd(checkpoints.path);
+    std::string k;
+    rd.get("run.kind", k);
+    if (k != kind)
+      throw io::CheckpointError(checkpoints.path + ": a checkpoint of a '" + k + "' run, this case is '" + kind + "'");
+    long cells = 0, step = 0;
+    rd.get("run.cells", cells);
+    if (cells != m.n_cells())
+      throw io::CheckpointError(checkpoints.path + ": " + std::to_string(cells) + " cells, the mesh has " +
+                                std::to_string(m.n_cells()));
+    rd.get("run.step", step);
+    rd.get("run.t", t);
+    rd.get("run.pitch", s);
+    std::vector<double> ct, ccm;
+    double rate = 0;
+    rd.get("run.criterion_t", ct);
+    rd.get("run.criterion_cm", ccm);
+    rd.get("run.criterion_rate", rate);
+    criterion.restore(ct, ccm, rate);
+    std::array<long, 3> counters{};
+    rd.get("run.counters", counters);
+    out.inner_iterations = counters[0], out.inner_max = int(counters[1]), out.inner_not_converged = counters[2];
+    rd.get("run.max_gcl_residual", out.max_gcl_residual);
+    std::array<double, 2> secs{};
+    rd.get("run.seconds", secs);
+    seconds_before = secs[0], motion_seconds = secs[1];
+    rd.get("run.q", q, m.n_cells());
+    ale.load(rd);  // moves the mesh to where it was
+    residual.set_wall_motion(&ale.node_velocity());
+    springs.load(rd);
+    scheme(rd);
+    if (checkpoints.load_extra) checkpoints.load_extra(rd);
+    l = loads(q, s.theta);
+    out.resumed_from = step;
+    out.steps = step;
+    out.t = t;
+    return step;
+  };
+  // After a step: a checkpoint when due; true when the run must stop for a stop request.
+  auto after_step = [&](long steps_done, const std::function<void(io::CheckpointWriter&)>& scheme) {
+    const bool stop = checkpoints.stop && *checkpoints.stop != 0;
+    if (stop || (checkpoints.every > 0 && steps_done % checkpoints.every == 0)) write_checkpoint(steps_done, scheme);
+    if (stop) out.stopped_by = "interrupted";
+    return stop;
+  };
+
+  // After step n (the mesh and q at the new level): the cell check, loads, eq. 13, the row.
+  // True when the criterion is met.
+  auto finish_step = [&](long n, int inner, double drop) {
     for (mesh::Index k = 0; k < m.n_cells(); ++k)
       if (!(m.volume[k] > 0)) {
         std::ostringstream e;
@@ -100,14 +164,93 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     out.cm = l.cm;
     const bool fields_now = c.dynamics.fields_every > 0 && (n + 1) % c.dynamics.fields_every == 0;
     if (row && (n % c.dynamics.history_every == 0 || met || fields_now))
-      row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), met, ale.gcl_residual()});
-    if (met) {
-      out.stopped_by = "criterion";
-      break;
+      row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), met, ale.gcl_residual(), inner, drop});
+    return met;
+  };
+
+  if (c.dynamics.time_integration == "dual_time") {
+    // BDF2 with pseudo-time iterations (time/dual_time.hpp): the mesh moves once per step, to
+    // the body's angle at t^(n+1) predicted with the moments of levels n and n-1
+    // (dynamics::pitch_step).
+    const double dt_phys = c.dynamics.time_step;
+    timestep::DualTime dual(residual, ale, {dt_phys, c.flow.cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders});
+    std::vector<mesh::Vec3> x_next;
+    double cm_prev = l.cm;  // the body was at rest before the release
+    auto save = [&](io::CheckpointWriter& wr) {
+      wr.put("dual.cm_prev", cm_prev);
+      dual.save(wr);
+    };
+    auto load = [&](io::CheckpointReader& rd) {
+      rd.get("dual.cm_prev", cm_prev);
+      dual.load(rd);
+    };
+    long n0 = 0;
+    if (checkpoints.resume)
+      n0 = read_checkpoint(load);
+    else
+      write_checkpoint(0, save);
+    for (long n = n0; n < c.dynamics.max_steps; ++n) {
+      const auto t0 = clock::now();
+      const dynamics::PitchState next = free ? dynamics::pitch_step(s, dt_phys, l.cm, cm_prev, pitch) : prescribed(t + dt_phys);
+      place(next.theta, x_next);
+      motion_seconds += since(t0);
+      const int it = dual.step(q, x_next, n);
+      out.inner_iterations += it;
+      out.inner_max = std::max(out.inner_max, it);
+      if (it == c.dynamics.inner_iterations) ++out.inner_not_converged;
+      cm_prev = l.cm;
+      s = next;
+      t += dt_phys;
+      if (finish_step(n, it, std::log10(dual.first_residual() / dual.last_residual()))) {
+        out.stopped_by = "criterion";
+        break;
+      }
+      if (after_step(n + 1, save)) break;
     }
+    if (out.stopped_by != "interrupted") write_checkpoint(out.steps, save);
+  } else {
+    // The note's explicit scheme (JST four stages, global dt from flow.cfl). Before stage k the
+    // pitch state is advanced to the stage with the moment of stage k-1.
+    timestep::RungeKutta4 rk(residual);
+    dynamics::PitchState s0, stage;
+    double omega_prev = 0, cm_prev = 0;
+    rk.set_moving_mesh(&ale, [&](int k, double ck, const std::vector<flow::State>& q_in, std::vector<mesh::Vec3>& x) {
+      const auto t0 = clock::now();
+      if (k == 0) {
+        s0 = s;
+        omega_prev = s.omega;
+        cm_prev = l.cm;
+      } else if (free) {
+        cm_prev = loads(q_in, stage.theta).cm;  // the moment of stage k-1
+        omega_prev = stage.omega;
+      }
+      stage = free ? dynamics::pitch_stage(s0, ck, dt[0], cm_prev, omega_prev, pitch) : prescribed(t + ck * dt[0]);
+      place(stage.theta, x);
+      motion_seconds += since(t0);
+    });
+    auto save = [&](io::CheckpointWriter& wr) { rk.save(wr); };
+    auto load = [&](io::CheckpointReader& rd) { rk.load(rd); };
+    long n0 = 0;
+    if (checkpoints.resume)
+      n0 = read_checkpoint(load);
+    else
+      write_checkpoint(0, save);
+    stage = s;
+    for (long n = n0; n < c.dynamics.max_steps; ++n) {
+      timestep::time_steps(residual, q, c.flow.cfl, false, lambda, dt, &ale.face_speed());
+      rk.step(q, dt, n);
+      s = stage;  // the last stage (c = 1) is the new level
+      t += dt[0];
+      if (finish_step(n, 1, 0.0)) {
+        out.stopped_by = "criterion";
+        break;
+      }
+      if (after_step(n + 1, save)) break;
+    }
+    if (out.stopped_by != "interrupted") write_checkpoint(out.steps, save);
   }
   if (out.stopped_by.empty()) out.stopped_by = "max_steps";
-  out.wall_seconds = since(t_start);
+  out.wall_seconds = seconds_before + since(t_start);
   out.motion_seconds = motion_seconds;
   out.flow_seconds = out.wall_seconds - motion_seconds;
   return out;

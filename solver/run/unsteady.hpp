@@ -4,12 +4,18 @@
 // sinusoidal pitching theta(t) = A sin(omega t) (verification). The free stream stays at the
 // initial angle alpha_0; the body turns about the centre of gravity, alpha = alpha_0 + theta.
 //
-// One step (JST four-stage Runge-Kutta, global dt from flow.cfl): before stage k the pitch state
-// is advanced to the stage with the moment of stage k-1 (dynamics/pitch.hpp), the body nodes are
-// turned to theta_k and the interior follows by the spring analogy (or the whole mesh turns), the
-// ALE geometry gives the GCL-exact face speeds and volumes (motion/ale_geometry.hpp), and the flow
-// stage is taken on that geometry. After the step every cell is checked: an inverted one stops
-// the run naming the cell, its position and the angle.
+// Two schemes (dynamics.time_integration):
+// - explicit, the note's: one step is the JST four-stage Runge-Kutta with the global dt of
+//   flow.cfl; before stage k the pitch state is advanced to the stage with the moment of stage
+//   k-1 (dynamics/pitch.hpp), the body nodes are turned to theta_k and the interior follows by
+//   the spring analogy (or the whole mesh turns), the ALE geometry gives the GCL-exact face speeds
+//   and volumes (motion/ale_geometry.hpp), and the flow stage is taken on that geometry;
+// - dual_time: BDF2 with steps of dynamics.time_step, far larger than the explicit scheme's
+//   (whose step the smallest cell sets), each solved by pseudo-time iterations on the mesh moved
+//   once to the step's end; see the loop in unsteady.cpp.
+// After each step every cell is checked: an inverted one stops the run naming the cell, its
+// position and the angle.
+#include <csignal>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -26,14 +32,33 @@ struct UnsteadyRow {
   double dcm_dt;  // eq. 13's windowed rate (NaN until the window is full)
   bool criterion;
   double gcl_residual;
+  int inner_iterations;  // dual time: pseudo-time iterations of the step (explicit: 1)
+  double inner_drop_orders;  // dual time: orders the unsteady residual fell in them (explicit: 0)
 };
 
 struct UnsteadyResult {
-  std::string stopped_by;  // "criterion", "max_steps"
+  std::string stopped_by;  // "criterion", "max_steps", "interrupted"
+  long resumed_from = -1;  // the checkpoint's step, if resumed
   long steps = 0;
   double t = 0, alpha_deg = 0, cm = 0;
   double wall_seconds = 0, flow_seconds = 0, motion_seconds = 0;
   double max_gcl_residual = 0;
+  long inner_iterations = 0;     // dual time: pseudo-time iterations in all
+  int inner_max = 0;             // most in one step
+  long inner_not_converged = 0;  // steps that used dynamics.inner_iterations without the drop
+};
+
+// Checkpoints of the run (io/checkpoint.hpp): written after the step that completes each `every`
+// steps, at the end, and when *stop becomes non-zero (a SIGINT or SIGTERM handler's flag; the run
+// then returns, stopped_by "interrupted"). With resume the run continues from `path` as if it had
+// never stopped: the same history, bit for bit.
+struct Checkpointing {
+  std::string path;  // empty: none
+  long every = 0;    // 0: only at the end and on a stop
+  bool resume = false;
+  const volatile std::sig_atomic_t* stop = nullptr;
+  std::function<void(io::CheckpointWriter&)> save_extra;  // the caller's own state
+  std::function<void(io::CheckpointReader&)> load_extra;
 };
 
 class MeshInverted : public std::runtime_error {
@@ -44,6 +69,7 @@ class MeshInverted : public std::runtime_error {
 // q holds the start (the steady solution at alpha_0) and the result; m is the mesh residual was
 // built on (it moves).
 UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
-                            const io::Case& c, const std::function<void(const UnsteadyRow&)>& row);
+                            const io::Case& c, const std::function<void(const UnsteadyRow&)>& row,
+                            const Checkpointing& checkpoints = {});
 
 }  // namespace ft::run

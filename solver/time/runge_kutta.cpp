@@ -79,17 +79,39 @@ namespace {
 const std::vector<double> kNoFaceSpeed;
 }
 
+double RungeKutta4::unsteady_norm() const {
+  const auto& m = residual_.mesh();
+  const PhysicalTimeTerm& p = *physical_;
+  double sum = 0;  // serial: the same sum whatever the threads (it decides when iterations stop)
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    const double v = (*p.volume)[c];
+    const double r = (r0_[c][0] + (p.a0 * v * q0_[c][0] + p.rest[c][0]) / p.dt) / v;
+    sum += r * r;
+  }
+  return std::sqrt(sum / double(m.n_cells()));
+}
+
+void RungeKutta4::update_cell(std::vector<flow::State>& q, mesh::Index c, double s) const {
+  if (physical_) {  // Melson et al.: the physical term's a0 V Q^(k) implicit
+    const double v = (*physical_->volume)[c], dt = physical_->dt;
+    const double d = v * (1.0 + s * physical_->a0 / dt);
+    for (int k = 0; k < 5; ++k) q[c][k] = (v * q0_[c][k] - s * (r_[c][k] + physical_->rest[c][k] / dt)) / d;
+    return;
+  }
+  // V^k Q^k = V^n Q^n - alpha dt R (eq. 6); on a fixed mesh V^k = V^n.
+  const auto& m = residual_.mesh();
+  const double vn = ale_ ? ale_->volume_start()[c] : m.volume[c];
+  const double vk = ale_ ? ale_->volume_stage()[c] : m.volume[c];
+  for (int k = 0; k < 5; ++k) q[c][k] = (vn * q0_[c][k] - s * r_[c][k]) / vk;
+}
+
 void RungeKutta4::update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha) {
   const auto& m = residual_.mesh();
-  residual_.evaluate(q_in_, ale_ ? ale_->face_speed() : kNoFaceSpeed, r_);
-  // V^k Q^k = V^n Q^n - alpha dt R (eq. 6); on a fixed mesh V^k = V^n.
-  const std::vector<double>& vn = ale_ ? ale_->volume_start() : m.volume;
-  const std::vector<double>& vk = ale_ ? ale_->volume_stage() : m.volume;
+  const std::vector<double>& face_speed =
+      physical_ ? *physical_->face_speed : ale_ ? ale_->face_speed() : kNoFaceSpeed;
+  residual_.evaluate(q_in_, face_speed, r_);
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
-    const double s = alpha * dt[c];
-    for (int v = 0; v < 5; ++v) q[c][v] = (vn[c] * q0_[c][v] - s * r_[c][v]) / vk[c];
-  }
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) update_cell(q, c, alpha * dt[c]);
 }
 
 void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& dt_in, long iteration,
@@ -122,13 +144,11 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       bad = bad_cells(q);
     }
     // Halving a cell's step needs no new residual: redo only those cells' updates.
-    const auto& m = residual_.mesh();
     for (int halving = 0; local_steps && !ale_ && !bad.empty() && halving < kHalvings; ++halving) {
       std::vector<mesh::Index> still;
       for (mesh::Index c : bad) {
         dt_[c] *= 0.5;
-        const double s = kStageCoefficients[k] * dt_[c] / m.volume[c];  // local steps: fixed mesh
-        for (int v = 0; v < 5; ++v) q[c][v] = q0_[c][v] - s * r_[c][v];
+        update_cell(q, c, kStageCoefficients[k] * dt_[c]);
         if (!admissible(residual_.config().gas, q[c])) still.push_back(c);
       }
       bad.swap(still);
@@ -143,7 +163,10 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       }
       bad.swap(still);
     }
-    if (k == 0) r0_ = r_;  // after the fallbacks: the residual the stage actually used
+    if (k == 0) {
+      r0_ = r_;  // after the fallbacks: the residual the stage actually used
+      if (physical_) unsteady_residual_ = unsteady_norm();
+    }
     if (!bad.empty()) {
       residual_.end_fallback_step();
       const std::vector<flow::State> failed = q;
@@ -155,10 +178,21 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   residual_.end_fallback_step();
 }
 
+void RungeKutta4::save(io::CheckpointWriter& w) const {
+  w.put("rk.fallback_steps", fallback_steps_);
+  residual_.save(w);
+}
+
+void RungeKutta4::load(io::CheckpointReader& r) {
+  r.get("rk.fallback_steps", fallback_steps_, long(fallback_steps_.size()));
+  residual_.load(r);
+}
+
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,
-                bool local, std::vector<double>& lambda, std::vector<double>& dt) {
+                bool local, std::vector<double>& lambda, std::vector<double>& dt,
+                const std::vector<double>* face_speed) {
   const auto& m = residual.mesh();
-  residual.spectral_radius(q, {}, lambda);
+  residual.spectral_radius(q, face_speed ? *face_speed : kNoFaceSpeed, lambda);
   double dt_min = 1e300;
 #pragma omp parallel for reduction(min : dt_min) schedule(static)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {

@@ -48,6 +48,17 @@ class NonPhysicalState : public std::runtime_error {
   mesh::Index cell;
 };
 
+// The physical time derivative of a dual-time step (run/unsteady.hpp), for the pseudo-time
+// iterations: d(VQ)/dt ~ (a0 V Q + rest) / dt with V = V^(n+1), a0 = 3/2 and
+// rest = -2 V^n Q^n + 1/2 V^(n-1) Q^(n-1) for BDF2 (a0 = 1, rest = -V^n Q^n for backward Euler).
+// The mesh stays at x^(n+1) through the iterations, with the face speeds a_t of that step.
+struct PhysicalTimeTerm {
+  double dt = 0, a0 = 1;
+  const std::vector<double>* volume = nullptr;      // V^(n+1)
+  const std::vector<double>* face_speed = nullptr;  // a_t of the step
+  std::vector<flow::State> rest;                    // per cell, as above
+};
+
 class RungeKutta4 {
  public:
   explicit RungeKutta4(flow::Residual& residual);
@@ -63,12 +74,23 @@ class RungeKutta4 {
   using StagePositions = std::function<void(int stage, double c, const std::vector<flow::State>& q_in,
                                             std::vector<mesh::Vec3>& x)>;
   void set_moving_mesh(motion::AleGeometry* ale, StagePositions positions);
+  // Dual time stepping: step() is then a pseudo-time step of dQ/dtau = -(R(Q) + d(VQ)/dt) / V with
+  // the physical term implicit in each stage (Melson, Sanetrik & Atkins, NASA TM-109113, 1993):
+  //   V (Q^(k) - Q^(0)) = -alpha_k dtau (R(Q^(k-1)) + (a0 V Q^(k) + rest) / dt),
+  // stable for any dtau / dt. Null: plain time stepping.
+  void set_physical_time(const PhysicalTimeTerm* term) { physical_ = term; }
+  // With a physical time term: the L2 norm over cells of the density part of
+  // (R(Q^(0)) + d(VQ)/dt) / V at the last step's start, the unsteady residual.
+  double unsteady_residual() const { return unsteady_residual_; }
   // The residual of the last stage's start, R(Q^n), for convergence monitoring.
   const std::vector<flow::State>& first_stage_residual() const { return r0_; }
   // Cells the a-posteriori fallback fired in during the last step (each counted once).
   long fallback_cells() const { return fallback_cells_; }
   // Per cell, the steps in which the fallback fired there.
   const std::vector<int32_t>& fallback_steps() const { return fallback_steps_; }
+  // Checkpoint: the per-cell fallback counts, and the residual's cells held at first order.
+  void save(io::CheckpointWriter& w) const;
+  void load(io::CheckpointReader& r);
   // Cells the last step set to the vacuum state.
   long vacuum_cells() const { return vacuum_cells_; }
 
@@ -77,9 +99,14 @@ class RungeKutta4 {
   std::vector<mesh::Index> bad_cells(const std::vector<flow::State>& q) const;
   [[noreturn]] void fail(const std::vector<flow::State>& q, mesh::Index cell, long iteration, int stage) const;
   void update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha);
+  double unsteady_norm() const;  // see unsteady_residual(), from r0_ and q0_
+  // Cell c's stage update with stage step s = alpha dt_c, from q0_ and r_.
+  void update_cell(std::vector<flow::State>& q, mesh::Index c, double s) const;
 
   flow::Residual& residual_;
   motion::AleGeometry* ale_ = nullptr;
+  const PhysicalTimeTerm* physical_ = nullptr;
+  double unsteady_residual_ = 0;
   StagePositions positions_;
   std::vector<mesh::Vec3> x_stage_;
   std::vector<flow::State> q0_, q_in_, r_, r0_;
@@ -93,8 +120,10 @@ class RungeKutta4 {
   long vacuum_cells_ = 0;
 };
 
-// dt_i = cfl V_i / lambda_i (local), or the minimum over cells of it (global).
+// dt_i = cfl V_i / lambda_i (local), or the minimum over cells of it (global); lambda_i with
+// the face speeds a_t of a moving mesh if given (Residual::spectral_radius).
 void time_steps(const flow::Residual& residual, const std::vector<flow::State>& q, double cfl,
-                bool local, std::vector<double>& lambda, std::vector<double>& dt);
+                bool local, std::vector<double>& lambda, std::vector<double>& dt,
+                const std::vector<double>* face_speed = nullptr);
 
 }  // namespace ft::timestep

@@ -1,0 +1,313 @@
+#include "study.hpp"
+
+#include <omp.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <cstring>
+#include <algorithm>
+
+#include "grid_convergence.hpp"
+#include "io/case_file.hpp"
+
+namespace ft::app {
+
+namespace {
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+volatile std::sig_atomic_t g_study_stop = 0;
+extern "C" void study_stop(int) { g_study_stop = 1; }
+
+struct Member {
+  std::string name, case_path, dir;
+  double alpha0 = NAN;
+  std::string level;
+};
+
+[[noreturn]] void bad(const std::string& file, const std::string& key, const std::string& what) {
+  throw io::CaseError(file + ": key \"" + key + "\": " + what);
+}
+
+json read_json(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw io::CaseError(path + ": cannot read " + what);
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw io::CaseError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+std::string number_name(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The members of the study, their case files written into the study folder.
+std::vector<Member> members_of(const std::string& path, const json& st, const std::string& dir) {
+  const std::string kind = st["kind"];
+  std::vector<Member> out;
+  auto derived = [&](const std::string& name, const json& base) {
+    Member m;
+    m.name = name;
+    m.dir = dir + "/" + name;
+    m.case_path = dir + "/" + name + ".json";
+    json j = base;
+    j["name"] = name;
+    j["output"]["dir"] = m.dir;
+    std::ofstream(m.case_path) << j.dump(2) << "\n";
+    return m;
+  };
+  if (kind == "cases") {
+    if (!st.contains("cases") || !st["cases"].is_array() || st["cases"].empty())
+      bad(path, "cases", "a non-empty list of case files is required for kind \"cases\"");
+    for (const auto& c : st["cases"]) {
+      if (!c.is_string()) bad(path, "cases", "each entry must be a case file's path");
+      const std::string file = c;
+      json j = read_json(file, "the case file");
+      const std::string name = j.contains("name") ? j["name"].get<std::string>() : fs::path(file).stem().string();
+      out.push_back(derived(name, j));
+    }
+    return out;
+  }
+  if (!st.contains("base_case") || !st["base_case"].is_string())
+    bad(path, "base_case", "the base case file is required for kind \"" + kind + "\"");
+  const std::string base_file = st["base_case"];
+  const json base = read_json(base_file, "the base case");
+  const std::string base_name = base.contains("name") ? base["name"].get<std::string>() : fs::path(base_file).stem().string();
+  if (kind == "initial_angle") {
+    if (!st.contains("initial_angles_deg") || !st["initial_angles_deg"].is_array() || st["initial_angles_deg"].empty())
+      bad(path, "initial_angles_deg", "a non-empty list of angles is required for kind \"initial_angle\"");
+    for (const auto& a : st["initial_angles_deg"]) {
+      if (!a.is_number()) bad(path, "initial_angles_deg", "each entry must be a number (degrees)");
+      json j = base;
+      j["flow"]["alpha_deg"] = a;
+      Member m = derived(base_name + "_alpha" + number_name(a.get<double>()), j);
+      m.alpha0 = a.get<double>();
+      out.push_back(m);
+    }
+    return out;
+  }
+  if (!st.contains("levels") || !st["levels"].is_array() || st["levels"].size() != 3)
+    bad(path, "levels", "three mesh levels are required for kind \"mesh\", e.g. [\"coarse\", \"medium\", \"fine\"]");
+  for (const auto& l : st["levels"]) {
+    if (!l.is_string()) bad(path, "levels", "each entry must be a mesh level name");
+    json j = base;
+    j["mesh"]["level"] = l;
+    if (j["mesh"].contains("file")) j["mesh"].erase("file");
+    Member m = derived(base_name + "_" + l.get<std::string>(), j);
+    m.level = l;
+    out.push_back(m);
+  }
+  return out;
+}
+
+json read_summary(const Member& m) {
+  std::ifstream in(m.dir + "/summary.json");
+  if (!in) return nullptr;
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error&) {
+    return nullptr;
+  }
+}
+
+bool finished(const json& s) {
+  return s.is_object() && s.contains("status") &&
+         (s["status"] == "complete" || s["status"] == "incomplete" || s["status"] == "failed");
+}
+
+pid_t launch(const std::string& exe, const Member& m, bool resume, long max_steps, int threads) {
+  fs::create_directories(m.dir);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error(std::string("study: fork failed: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+  // The child: its log, its share of the cores, then `freetrim run`.
+  const std::string log = m.dir + "/run.log";
+  FILE* f = std::freopen(log.c_str(), resume ? "a" : "w", stdout);
+  if (f) dup2(fileno(stdout), fileno(stderr));
+  setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  std::vector<std::string> args{exe, "run", m.case_path};
+  if (resume) args.push_back("--resume");
+  if (max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(max_steps)});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(exe.c_str(), argv.data());
+  std::perror("study: exec freetrim");
+  _exit(127);
+}
+}  // namespace
+
+json run_study(const std::string& path, int parallel_override, const std::string& out_override) {
+  const json st = read_json(path, "the study file");
+  if (!st.is_object()) throw io::CaseError(path + ": a study file is one JSON object");
+  const std::vector<std::string> keys{"name", "kind", "cases", "base_case", "initial_angles_deg", "levels",
+                                      "parallel", "max_steps", "output"};
+  for (const auto& [k, v] : st.items())
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      const std::string near = io::closest_name(k, keys);
+      bad(path, k, "unknown key" + (near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+    }
+  if (!st.contains("kind") || !st["kind"].is_string() ||
+      (st["kind"] != "cases" && st["kind"] != "initial_angle" && st["kind"] != "mesh"))
+    bad(path, "kind", "required, one of \"cases\", \"initial_angle\", \"mesh\"");
+  const std::string kind = st["kind"];
+  const std::string name = st.contains("name") ? st["name"].get<std::string>() : fs::path(path).stem().string();
+  int parallel = st.contains("parallel") ? st["parallel"].get<int>() : 1;
+  if (parallel_override > 0) parallel = parallel_override;
+  if (parallel < 1) bad(path, "parallel", "must be at least 1");
+  const long max_steps = st.contains("max_steps") ? st["max_steps"].get<long>() : 0;
+  std::string dir = "reports/studies/" + name;
+  if (st.contains("output") && st["output"].contains("dir")) dir = st["output"]["dir"];
+  if (!out_override.empty()) dir = out_override;
+  fs::create_directories(dir);
+
+  const std::vector<Member> members = members_of(path, st, dir);
+  for (const auto& m : members) io::load_case(m.case_path);  // every member valid before any runs
+  const int threads = std::max(1, omp_get_num_procs() / parallel);
+  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  std::cout << "study " << name << " (" << kind << "): " << members.size() << " runs, " << parallel
+            << " at a time with " << threads << " threads each; folder " << dir << "\n";
+
+  struct sigaction sa {};
+  sa.sa_handler = study_stop;  // no SA_RESTART: waitpid returns on a signal
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  g_study_stop = 0;
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+
+  std::map<pid_t, size_t> running;
+  std::set<size_t> interrupted;
+  size_t next = 0;
+  auto start_next = [&]() {
+    while (next < members.size() && !g_study_stop) {
+      const Member& m = members[next];
+      const json s = read_summary(m);
+      if (finished(s)) {
+        std::cout << "  " << m.name << ": done before (" << s["status"].get<std::string>() << ")\n";
+        ++next;
+        continue;
+      }
+      const bool resume = fs::exists(m.dir + "/checkpoint.bin") && s.is_object();
+      std::cout << "  " << m.name << ": " << (resume ? "resuming" : "starting") << " (log " << m.dir
+                << "/run.log)\n" << std::flush;
+      running[launch(exe, m, resume, max_steps, threads)] = next++;
+      return;
+    }
+  };
+  while (running.size() < size_t(parallel) && next < members.size() && !g_study_stop) start_next();
+  bool forwarded = false;
+  while (!running.empty()) {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR && g_study_stop && !forwarded) {
+        for (const auto& [p, i] : running) kill(p, SIGTERM);  // they checkpoint and stop
+        forwarded = true;
+      }
+      continue;
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t i = it->second;
+    running.erase(it);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::cout << "  " << members[i].name << ": exit " << code << "\n" << std::flush;
+    if (code == 4) interrupted.insert(i);
+    if (!g_study_stop)
+      while (running.size() < size_t(parallel) && next < members.size()) {
+        const size_t before = next;
+        start_next();
+        if (next == before) break;
+      }
+  }
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+
+  // The table.
+  json rows = json::array();
+  std::vector<double> trims;
+  bool all_met = true;
+  for (const auto& m : members) {
+    const json s = read_summary(m);
+    json row{{"run", m.name}};
+    if (!std::isnan(m.alpha0)) row["initial_alpha_deg"] = m.alpha0;
+    if (!m.level.empty()) row["level"] = m.level;
+    if (s.is_object()) {
+      for (const char* k : {"status", "alpha_trim_deg", "criterion_met", "steps", "physical_time", "wall_seconds", "cells"})
+        if (s.contains(k)) row[k] = s[k];
+      if (s.contains("motion") && s["motion"].contains("final_alpha_deg")) row["final_alpha_deg"] = s["motion"]["final_alpha_deg"];
+    } else {
+      row["status"] = "not run";
+    }
+    const bool met = row.contains("criterion_met") && row["criterion_met"] == true && row["alpha_trim_deg"].is_number();
+    all_met = all_met && met;
+    if (met) trims.push_back(row["alpha_trim_deg"]);
+    rows.push_back(row);
+  }
+  json out{{"study", name}, {"kind", kind}, {"file", path}, {"runs", rows}};
+  if (!trims.empty()) {
+    const auto [lo, hi] = std::minmax_element(trims.begin(), trims.end());
+    double mean = 0;
+    for (double v : trims) mean += v / double(trims.size());
+    out["trim_mean_deg"] = mean;
+    out["trim_spread_deg"] = *hi - *lo;
+  }
+  if (kind == "mesh" && all_met && rows.size() == 3) {
+    // Finest first, by cell count.
+    std::vector<json> byn(rows.begin(), rows.end());
+    std::sort(byn.begin(), byn.end(), [](const json& a, const json& b) { return a["cells"].get<double>() > b["cells"].get<double>(); });
+    const GridConvergence g = grid_convergence(byn[0]["alpha_trim_deg"], byn[1]["alpha_trim_deg"], byn[2]["alpha_trim_deg"],
+                                               byn[0]["cells"], byn[1]["cells"], byn[2]["cells"]);
+    out["richardson"] = {{"r21", g.r21}, {"r32", g.r32}, {"observed_order", g.observed_order},
+                         {"alpha_trim_extrapolated_deg", g.extrapolated}, {"gci_fine", g.gci_fine},
+                         {"gci_fine_deg", g.gci_fine * std::abs(byn[0]["alpha_trim_deg"].get<double>())},
+                         {"oscillatory", g.oscillatory}, {"order_iteration_converged", g.converged},
+                         {"method", "Celik et al., J. Fluids Eng. 130 (2008) 078001"}};
+  }
+  const bool stopped = g_study_stop || !interrupted.empty();
+  out["status"] = stopped ? "interrupted" : all_met ? "complete" : "incomplete";
+  std::ofstream(dir + "/study.json") << out.dump(2) << "\n";
+  std::ofstream csv(dir + "/study.csv");
+  csv << "run,initial_alpha_deg,level,cells,status,criterion_met,alpha_trim_deg,steps,physical_time,wall_seconds\n";
+  auto field = [](const json& r, const char* k) { return r.contains(k) ? (r[k].is_string() ? r[k].get<std::string>() : r[k].dump()) : std::string(); };
+  for (const auto& r : rows)
+    csv << field(r, "run") << "," << field(r, "initial_alpha_deg") << "," << field(r, "level") << "," << field(r, "cells") << ","
+        << field(r, "status") << "," << field(r, "criterion_met") << "," << field(r, "alpha_trim_deg") << ","
+        << field(r, "steps") << "," << field(r, "physical_time") << "," << field(r, "wall_seconds") << "\n";
+  std::cout << "\n" << std::left << std::setw(28) << "run" << std::setw(14) << "status" << std::setw(16) << "alpha_trim_deg"
+            << std::setw(8) << "steps" << std::setw(10) << "time" << "wall s\n";
+  for (const auto& r : rows)
+    std::cout << std::setw(28) << field(r, "run") << std::setw(14) << field(r, "status") << std::setw(16)
+              << field(r, "alpha_trim_deg") << std::setw(8) << field(r, "steps") << std::setw(10)
+              << field(r, "physical_time") << field(r, "wall_seconds") << "\n";
+  std::cout << std::right;
+  if (out.contains("trim_spread_deg"))
+    std::cout << "trim angle: mean " << out["trim_mean_deg"].get<double>() << " deg, spread "
+              << out["trim_spread_deg"].get<double>() << " deg over " << trims.size() << " runs\n";
+  if (out.contains("richardson"))
+    std::cout << "Richardson: observed order " << out["richardson"]["observed_order"].get<double>() << ", extrapolated "
+              << out["richardson"]["alpha_trim_extrapolated_deg"].get<double>() << " deg, GCI(fine) "
+              << 100 * out["richardson"]["gci_fine"].get<double>() << " % ("
+              << out["richardson"]["gci_fine_deg"].get<double>() << " deg)\n";
+  std::cout << "wrote " << dir << "/study.json, " << dir << "/study.csv\n";
+  return out;
+}
+
+}  // namespace ft::app

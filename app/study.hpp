@@ -1,0 +1,21 @@
+#pragma once
+// `freetrim study STUDY.json`: a set of free-oscillation runs and the table that compares them.
+//   kind "cases":         the listed case files as they are (the note's five damping/inertia
+//                         cases: repeatability, their trim angles' spread);
+//   kind "initial_angle": the base case released from each of initial_angles_deg;
+//   kind "mesh":          the base case on each of `levels`, with Richardson extrapolation of the
+//                         trim angle, its observed order and the grid-convergence index
+//                         (grid_convergence.hpp).
+// Each run is a `freetrim run` child process (its own folder, log and checkpoints), `parallel`
+// of them at once with the machine's cores shared out as OpenMP threads. Run again, a study
+// keeps the runs that finished and resumes the ones that were stopped (SIGINT/SIGTERM reach the
+// runs, which checkpoint and stop; the study then reports what it has and exits with 4).
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace ft::app {
+
+// Throws io::CaseError naming the study file and the key for bad input. Returns the study table.
+nlohmann::ordered_json run_study(const std::string& study_path, int parallel_override, const std::string& out_override);
+
+}  // namespace ft::app

@@ -1,0 +1,56 @@
+#include "dual_time.hpp"
+
+#include <cmath>
+
+namespace ft::timestep {
+
+DualTime::DualTime(flow::Residual& residual, motion::AleGeometry& ale, DualTimeOptions options)
+    : residual_(residual), ale_(ale), options_(options), rk_(residual),
+      lambda_(size_t(residual.mesh().n_cells())), dtau_(size_t(residual.mesh().n_cells())) {
+  term_.dt = options_.dt;
+  term_.volume = &ale_.volume_stage();
+  term_.face_speed = &ale_.face_speed();
+  term_.rest.resize(size_t(residual.mesh().n_cells()));
+  rk_.set_physical_time(&term_);
+}
+
+int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x_next, long step_index) {
+  ale_.begin_step();
+  ale_.to_level(x_next, options_.dt, true);
+  residual_.set_wall_motion(&ale_.node_velocity());
+  const bool bdf2 = ale_.bdf2_step();
+  term_.a0 = bdf2 ? 1.5 : 1.0;
+  const auto& vn = ale_.volume_start();
+  const auto& vp = ale_.volume_previous();
+  if (q_prev_.size() != q.size()) q_prev_ = q;
+  const mesh::Index nc = residual_.mesh().n_cells();
+#pragma omp parallel for schedule(static)
+  for (mesh::Index k = 0; k < nc; ++k)
+    for (int v = 0; v < 5; ++v)
+      term_.rest[k][v] = bdf2 ? -2.0 * vn[k] * q[k][v] + 0.5 * vp[k] * q_prev_[k][v] : -vn[k] * q[k][v];
+  q_prev_ = q;
+  const double drop = std::pow(10.0, -options_.inner_orders);
+  int it = 0;
+  while (it < options_.inner_max) {
+    time_steps(residual_, q, options_.cfl, true, lambda_, dtau_, &ale_.face_speed());
+    rk_.step(q, dtau_, step_index, true);
+    last_ = rk_.unsteady_residual();  // at the iteration's start
+    if (it++ == 0)
+      first_ = last_;
+    else if (last_ <= drop * first_)
+      break;
+  }
+  return it;
+}
+
+void DualTime::save(io::CheckpointWriter& w) const {
+  w.put("dual.q_prev", q_prev_);
+  rk_.save(w);
+}
+
+void DualTime::load(io::CheckpointReader& r) {
+  r.get("dual.q_prev", q_prev_);
+  rk_.load(r);
+}
+
+}  // namespace ft::timestep

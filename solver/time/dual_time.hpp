@@ -1,0 +1,55 @@
+#pragma once
+// Dual time stepping (Jameson, AIAA 91-1596, 1991): BDF2 in physical time,
+//   (3 V^(n+1) Q^(n+1) - 4 V^n Q^n + V^(n-1) Q^(n-1)) / (2 dt) + R(Q^(n+1)) = 0,
+// each step's implicit system solved by pseudo-time iterations of the four-stage scheme with
+// local pseudo-time steps (RungeKutta4 with a PhysicalTimeTerm). The mesh moves once per step,
+// to x^(n+1); AleGeometry::to_level gives the face speeds and volumes that keep the discrete GCL
+// of BDF2 exact, so a uniform flow is an exact solution of every step's system. The first step
+// (no level n-1) is backward Euler.
+//
+// The step is not limited by the smallest cell: dt resolves the motion (the note's explicit
+// scheme takes ~21,000 steps per pitch period on the medium capsule mesh; here ~180 at the
+// default dt 0.05), and the iterations stop when the unsteady residual has fallen
+// `inner_orders` orders or after `inner_max` iterations.
+#include <vector>
+
+#include "flow/residual.hpp"
+#include "motion/ale_geometry.hpp"
+#include "time/runge_kutta.hpp"
+
+namespace ft::timestep {
+
+struct DualTimeOptions {
+  double dt = 0.05;       // physical step
+  double cfl = 0.8;       // pseudo-time CFL number (local steps)
+  int inner_max = 40;     // iterations per step at most
+  double inner_orders = 2;
+};
+
+class DualTime {
+ public:
+  DualTime(flow::Residual& residual, motion::AleGeometry& ale, DualTimeOptions options);
+  // One step: the mesh to x_next (level n+1), then the iterations; q holds level n on entry and
+  // n+1 on return. Returns the iterations taken. Throws NonPhysicalState as RungeKutta4 does.
+  int step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x_next, long step_index);
+  // Unsteady residual (RungeKutta4::unsteady_residual) of the step's first and last iteration.
+  double first_residual() const { return first_; }
+  double last_residual() const { return last_; }
+  const DualTimeOptions& options() const { return options_; }
+  RungeKutta4& stepper() { return rk_; }
+  // Checkpoint: level n-1 (and the stepper's counters).
+  void save(io::CheckpointWriter& w) const;
+  void load(io::CheckpointReader& r);
+
+ private:
+  flow::Residual& residual_;
+  motion::AleGeometry& ale_;
+  DualTimeOptions options_;
+  RungeKutta4 rk_;
+  PhysicalTimeTerm term_;
+  std::vector<flow::State> q_prev_;  // Q^(n-1)
+  std::vector<double> lambda_, dtau_;
+  double first_ = 0, last_ = 0;
+};
+
+}  // namespace ft::timestep
