@@ -32,7 +32,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
+# VTK for files (the solver's edge) and, separately, for headless rendering (viz/).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+set(VTK_IO_LIBRARIES ${VTK_LIBRARIES})
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCore
+             FiltersGeometry FiltersExtraction RenderingCore RenderingOpenGL2 RenderingFreeType
+             RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+             IOImage IOXML InteractionStyle)
+set(VTK_RENDER_LIBRARIES ${VTK_LIBRARIES})
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_package(GTest REQUIRED)
@@ -43,6 +51,7 @@ set(FREETRIM_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 add_subdirectory(solver)
 add_subdirectory(meshgen)
 add_subdirectory(verify)
+add_subdirectory(viz)
 add_subdirectory(app)
 
 enable_testing()

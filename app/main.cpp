@@ -12,6 +12,7 @@
 #include "bench.hpp"
 #include "mesh_step.hpp"
 #include "run_case.hpp"
+#include "report.hpp"
 #include "study.hpp"
 #include "sweep.hpp"
 #include "verification.hpp"
@@ -150,6 +151,11 @@ int main(int argc, char** argv) {
   bool study_json = false;
   study->add_flag("--json", study_json, "End stdout with one line of JSON: the study table");
 
+  std::string report_dir;
+  auto* report = app.add_subcommand("report", "Write index.html with its pictures for a run, sweep, study or "
+                                              "verification folder");
+  report->add_option("dir", report_dir, "The folder, e.g. reports/runs/note_case3")->required()->check(CLI::ExistingDirectory);
+
   CaseArgs sweep_args;
   std::string sweep_alpha;
   auto* sweep = app.add_subcommand("sweep", "Force-measuring method: steady Cm over a range of angles, "
@@ -182,6 +188,10 @@ int main(int argc, char** argv) {
       const auto step = ft::app::run_mesh_step(c, dir, true);
       const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir, sweep_impulsive);
       if (sweep_args.json) std::cout << result.dump() << "\n";
+      return 0;
+    }
+    if (*report) {
+      ft::app::write_report(report_dir);
       return 0;
     }
     if (*study) {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "io/vtu_fields.hpp"
 #include "run/steady.hpp"
@@ -80,6 +82,8 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
             << ") ...\n";
   const auto t0 = std::chrono::steady_clock::now();
+  double last_line_t = -1, last_line_cm = 0;  // for the progress line's estimate
+  long first_step = -1;  // the step before this process's first row (a resumed run starts later)
   // The series of volume fields: fields_<step>.vtu and fields.pvd, rewritten with each (so that
   // a run stopped on the way still has a valid series).
   std::vector<std::pair<double, std::string>> series;
@@ -131,20 +135,36 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
       hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
            << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "," << r.inner_iterations
            << "," << r.inner_drop_orders << "\n" << std::flush;
+      if (first_step < 0) first_step = r.step - 1;
       if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // Estimate: a free run's |Cm| decays roughly exponentially; from its decay since the last
+        // line, the time until |Cm| reaches dynamics.trim_cm_tol, in wall minutes at the current pace.
+        std::string estimate = "-";
+        const double seconds_per_step = elapsed / double(r.step - first_step);
+        if (c.dynamics.mode == "free" && last_line_t >= 0 && r.t > last_line_t && std::abs(r.cm) < last_line_cm) {
+          const double rate = std::log(last_line_cm / std::abs(r.cm)) / (r.t - last_line_t);
+          const double t_left = std::log(std::max(1.0, std::abs(r.cm) / c.dynamics.trim_cm_tol)) / rate;
+          const double dt_step = r.t / double(r.step);
+          std::ostringstream e;
+          e << std::setprecision(2) << t_left / dt_step * seconds_per_step / 60.0 << " min";
+          estimate = e.str();
+        }
+        last_line_t = r.t;
+        last_line_cm = std::abs(r.cm);
         std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
                   << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
                   << r.dcm_dt << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
-                  << r.inner_drop_orders << std::setprecision(6) << " orders)  elapsed " << std::setw(7) << elapsed << " s  (" << elapsed / r.step
-                  << " s/step)\n" << std::flush;
+                  << r.inner_drop_orders << std::setprecision(6) << " orders)  elapsed " << std::setw(7) << elapsed
+                  << " s  (" << seconds_per_step << " s/step)  est. to trim " << estimate << "\n" << std::flush;
       }
     }, ck);
     const bool met = u.stopped_by == "criterion";
     s["motion"] = {{"mode", c.dynamics.mode}, {"mesh_motion", c.dynamics.mesh_motion},
                    {"stopped_by", u.stopped_by}, {"steps", u.steps}, {"physical_time", u.t},
                    {"wall_seconds", u.wall_seconds}, {"flow_seconds", u.flow_seconds},
-                   {"motion_seconds", u.motion_seconds}, {"max_gcl_residual", u.max_gcl_residual},
+                   {"motion_seconds", u.motion_seconds}, {"dynamics_seconds", u.dynamics_seconds},
+                   {"output_seconds", u.output_seconds}, {"max_gcl_residual", u.max_gcl_residual},
                    {"time_integration", c.dynamics.time_integration},
                    {"inner_iterations_total", u.inner_iterations}, {"inner_iterations_max", u.inner_max},
                    {"steps_inner_not_converged", u.inner_not_converged},
@@ -168,8 +188,12 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     }
     io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
     if (c.dynamics.fields_every > 0 && u.steps % c.dynamics.fields_every != 0) write_series(u.steps, u.t);
-    std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (motion "
-              << u.motion_seconds << " s): alpha " << u.alpha_deg << " deg, Cm " << u.cm
+    std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (flow " << u.flow_seconds
+              << ", mesh motion " << u.motion_seconds << ", dynamics " << u.dynamics_seconds << ", output "
+              << u.output_seconds << " s";
+    if (c.dynamics.time_integration == "dual_time")
+      std::cout << "; " << u.inner_iterations << " pseudo-time iterations, at most " << u.inner_max << " in a step";
+    std::cout << "): alpha " << u.alpha_deg << " deg, Cm " << u.cm
               << (met ? " (trim criterion met)" : "") << "\n";
   } catch (const run::MeshInverted& e) {
     s["status"] = "failed";

@@ -31,5 +31,5 @@ add_library(ft_mesh_files
   io/vtu_fields.cpp
 )
 target_include_directories(ft_mesh_files PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(ft_mesh_files PUBLIC ft_core PRIVATE ${VTK_LIBRARIES} ${GMSH_LIBRARY})
-vtk_module_autoinit(TARGETS ft_mesh_files MODULES ${VTK_LIBRARIES})
+target_link_libraries(ft_mesh_files PUBLIC ft_core PRIVATE ${VTK_IO_LIBRARIES} ${GMSH_LIBRARY})
+vtk_module_autoinit(TARGETS ft_mesh_files MODULES ${VTK_IO_LIBRARIES})

@@ -8,12 +8,13 @@ add_executable(unit_tests
   test_flux.cpp
   test_residual.cpp
   test_taylor_maccoll.cpp
+  test_grid_convergence.cpp
 )
 target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
-target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_LIBRARIES})
+target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_IO_LIBRARIES})
+vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_IO_LIBRARIES})
 # ctest runs two tests at once on the 2-core machines: each test gets one OpenMP thread, since
 # oversubscribed OpenMP threads spin-wait and slow everything several-fold.
 set(FREETRIM_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
@@ -45,3 +46,10 @@ add_test(NAME verify_temporal_order_coarse COMMAND freetrim verify temporal-orde
 set_tests_properties(cli verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse
                      verify_cone20_coarse verify_freestream_moving_coarse verify_temporal_order_coarse bench_smoke
                      PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+
+# Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
+# (shared/notes/platform.md), run with DISPLAY unset.
+add_executable(viz_tests test_viz.cpp ${FREETRIM_GLX_SHIM})
+target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_core GTest::gtest_main)
+set_target_properties(viz_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(viz_tests PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -117,8 +117,8 @@ echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \
 "$exe" study "$work/study.json" --out "$work/study" >"$work/out" 2>&1
 check "study: two runs in the table" test "$(grep -c '"run": "base_alpha' "$work/study/study.json")" = 2
 check "study: the runs' own folders" test -f "$work/study/base_alpha20/summary.json"
-"$exe" study "$work/study.json" --out "$work/study" >"$work/out" 2>&1
-check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/out"
+"$exe" study "$work/study.json" --out "$work/study" >"$work/study_again.log" 2>&1
+check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/study_again.log"
 echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angle_deg\": [10] }" >"$work/study_typo.json"
 expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \
   "$exe" study "$work/study_typo.json" --out "$work/study_typo"

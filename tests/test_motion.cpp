@@ -12,7 +12,9 @@
 #include "motion/ale_geometry.hpp"
 #include "motion/rigid_motion.hpp"
 #include "motion/spring_analogy.hpp"
+#include "time/dual_time.hpp"
 #include "time/runge_kutta.hpp"
+#include "dynamics/pitch.hpp"
 
 using namespace ft;
 using mesh::Vec3;
@@ -61,13 +63,27 @@ TEST(Motion, SweptVolumeOfATranslationAndTheGclOfAnyMotion) {
 }
 
 namespace {
-// Max relative deviation from the free stream after `steps` RK steps on the moving box.
-double freestream_deviation(bool gcl, int steps) {
-  mesh::TetMesh m = box(5, 0.3);
+// Largest relative deviation of q from the uniform state qinf.
+double max_deviation(const std::vector<flow::State>& q, const flow::State& qinf) {
+  double worst = 0;
+  for (const auto& c : q)
+    for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(c[k] - qinf[k]) / std::max(1.0, std::abs(qinf[k])));
+  return worst;
+}
+
+// A Mach 4 stream at 10 deg, second order, far field all round.
+flow::FlowConfig uniform_stream() {
   flow::FlowConfig cfg;
   cfg.free_stream = {4.0, 10.0, "freestream", cfg.gas};
   cfg.order = 2;
   cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
+  return cfg;
+}
+
+// Max relative deviation from the free stream after `steps` RK steps on the moving box.
+double freestream_deviation(bool gcl, int steps) {
+  mesh::TetMesh m = box(5, 0.3);
+  const flow::FlowConfig cfg = uniform_stream();
   flow::Residual residual(m, cfg);
   motion::AleGeometry ale(m, gcl);
   timestep::RungeKutta4 rk(residual);
@@ -82,16 +98,92 @@ double freestream_deviation(bool gcl, int steps) {
   std::vector<flow::State> q(size_t(m.n_cells()), qinf);
   std::vector<double> dts(q.size(), dt);
   for (int s = 0; s < steps; ++s, t += dt) rk.step(q, dts, s);
-  double worst = 0;
-  for (const auto& c : q)
-    for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(c[k] - qinf[k]) / std::max(1.0, std::abs(qinf[k])));
-  return worst;
+  return max_deviation(q, qinf);
 }
 }  // namespace
 
 TEST(Motion, FreeStreamStaysUniformOnADeformingMeshOnlyWithTheGcl) {
   EXPECT_LT(freestream_deviation(true, 100), 1e-13);
   EXPECT_GT(freestream_deviation(false, 100), 1e-6);  // negative control
+}
+
+namespace {
+// The same with dual time stepping (BDF2): 30 steps of 0.1, 3 pseudo-time iterations each.
+double freestream_deviation_dual(bool gcl) {
+  mesh::TetMesh m = box(5, 0.3);
+  const flow::FlowConfig cfg = uniform_stream();
+  flow::Residual residual(m, cfg);
+  motion::AleGeometry ale(m, gcl);
+  timestep::DualTime dual(residual, ale, {0.1, 0.8, 3, 16.0});
+  const std::vector<Vec3> x0 = m.x;
+  const flow::State qinf = cfg.free_stream.state();
+  std::vector<flow::State> q(size_t(m.n_cells()), qinf);
+  std::vector<Vec3> x(x0.size());
+  double worst_gcl = 0;
+  for (int s = 1; s <= 30; ++s) {
+    for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(x0[i], 5 * 0.1 * s);
+    EXPECT_EQ(dual.step(q, x, s), 3);
+    EXPECT_EQ(ale.bdf2_step(), s > 1);  // the first step is backward Euler
+    worst_gcl = std::max(worst_gcl, ale.gcl_residual());
+  }
+  if (gcl) {
+    EXPECT_LT(worst_gcl, 1e-13);
+  }
+  return max_deviation(q, qinf);
+}
+}  // namespace
+
+TEST(Motion, DualTimeKeepsTheFreeStreamOnADeformingMeshOnlyWithTheGcl) {
+  EXPECT_LT(freestream_deviation_dual(true), 1e-13);
+  EXPECT_GT(freestream_deviation_dual(false), 1e-6);  // negative control
+}
+
+// The BDF2 face speeds sum to the BDF2 volume derivative: sum_f a_t |S_f| over a cell equals
+// (3 V^(n+1) - 4 V^n + V^(n-1)) / (2 dt) with the GCL volumes, to round-off.
+TEST(Motion, Bdf2FaceSpeedsSumToTheVolumeDerivative) {
+  mesh::TetMesh m = box(4, 0.3);
+  motion::AleGeometry ale(m);
+  const std::vector<Vec3> x0 = m.x;
+  std::vector<Vec3> x(x0.size());
+  const double dt = 0.07;
+  for (int s = 1; s <= 3; ++s) {
+    for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(x0[i], 3.0 * s * dt);
+    ale.begin_step();
+    ale.to_level(x, dt, true);
+    double worst = 0;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+      double sum = 0;
+      for (mesh::Index f : m.cell_faces[c])
+        sum += (m.face_owner[f] == c ? 1.0 : -1.0) * ale.face_speed()[f] * m.face_area[f].norm();
+      const double vn1 = ale.volume_stage()[c], vn = ale.volume_start()[c], vp = ale.volume_previous()[c];
+      const double rate = ale.bdf2_step() ? (3 * vn1 - 4 * vn + vp) / (2 * dt) : (vn1 - vn) / dt;
+      worst = std::max(worst, std::abs(sum - rate) * dt / vn1);
+    }
+    EXPECT_LT(worst, 1e-13) << "step " << s;
+  }
+}
+
+// The dual-time pitch step: a free undamped-by-air oscillator with a linear moment converges at
+// second order to the exact solution.
+TEST(Motion, PitchStepIsSecondOrder) {
+  const dynamics::PitchParameters p{0.1, 0.03, 0.5, M_PI / 4, 1.0};
+  const double k = 0.12;  // Cm = -k theta: M = -k q S D theta
+  auto run = [&](double dt) {
+    dynamics::PitchState s{0.1, 0.0};
+    double cm_prev = -k * s.theta;
+    for (int n = 0; n < int(std::lround(2.0 / dt)); ++n) {
+      const double cm = -k * s.theta;
+      s = dynamics::pitch_step(s, dt, cm, cm_prev, p);
+      cm_prev = cm;
+    }
+    return s.theta;
+  };
+  // exact: I th'' + c th' + K th = 0, K = k q S D
+  const double K = k * 0.5 * M_PI / 4, wn = std::sqrt(K / 0.1), z = 0.03 / (2 * std::sqrt(K * 0.1));
+  const double wd = wn * std::sqrt(1 - z * z);
+  const double exact = 0.1 * std::exp(-z * wn * 2.0) * (std::cos(wd * 2.0) + z * wn / wd * std::sin(wd * 2.0));
+  const double e1 = std::abs(run(0.02) - exact), e2 = std::abs(run(0.01) - exact);
+  EXPECT_GT(std::log2(e1 / e2), 1.8);
 }
 
 TEST(Motion, SpringsFollowTheBodyAndKeepTheMeshValid) {

@@ -15,7 +15,15 @@ FIGURES = {
     "sphere": ["standoff_over_radius", "standoff_over_radius_billig", "rel_error"],
     "freestream-fixed": ["max_rel_deviation"],
     "bench": ["ns_per_cell_stage_1t", "ns_per_cell_stage_2t", "bytes_per_cell"],
+    "freestream-moving": ["max_rel_deviation", "max_rel_deviation_gcl_off", "max_gcl_residual"],
+    "gcl": ["max_gcl_residual"],
+    "deformation-limit": [],
+    "temporal-order": ["observed_order"],
+    "consistency": ["free_minus_static_deg", "free_minus_rigid_deg"],
 }
+# A study passes when every run met the trim criterion; the five note cases must also agree
+# within this many degrees.
+FIVE_CASE_SPREAD_DEG = 0.05
 
 
 def result_of(log):
@@ -34,7 +42,15 @@ def main(folder):
             print(f"{log.stem:18s} NO RESULT (see {log})")
             failed += 1
             continue
-        if "table" in r:  # a sweep: passed if every angle converged
+        if "study" in r:
+            passed = r.get("status") == "complete"
+            if r.get("kind") == "cases":
+                passed = passed and r.get("trim_spread_deg", 1e9) <= FIVE_CASE_SPREAD_DEG
+            detail = f"trim mean {r.get('trim_mean_deg')} deg, spread {r.get('trim_spread_deg')} deg"
+            if "richardson" in r:
+                g = r["richardson"]
+                detail += f", order {g['observed_order']:.3g}, extrapolated {g['alpha_trim_extrapolated_deg']:.4f} deg, GCI {100 * g['gci_fine']:.3g} %"
+        elif "table" in r:  # a sweep: passed if every angle converged
             passed = bool(r.get("all_converged"))
             detail = f"trim {r.get('alpha_trim_deg')} deg, {len(r['table'])} angles"
         else:

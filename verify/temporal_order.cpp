@@ -1,10 +1,14 @@
 // Temporal order of the time-accurate scheme: the coarse (default) capsule mesh pitching about its
 // centre of gravity by a prescribed theta(t) = A (1 - cos(omega t))^2 / 4 (A = 2 deg, omega = pi:
 // the body starts from rest without an impulse, so the flow stays smooth in time), from the steady
-// solution at 15 deg, with dual time steps dt0, dt0/2, dt0/4, ... (each step converged four
+// solution at 15 deg, with dual time steps dt0, dt0/2, dt0/4, ... (each step converged five
 // orders). The spatial error is the same on every run, so the differences of successive runs'
 // Cm histories (their largest difference at the coarsest run's times) fall like dt^p; the
 // observed order p from the last three runs must be at least 1.9 (BDF2 is second order).
+// The spatial scheme is first order here: its fluxes are smooth, so each step's system converges
+// as far as asked, while the minmod limiter's switching stalls the pseudo-time iterations at two
+// to three orders, and that error would swamp the differences of the finer steps. The time
+// scheme under test is the same for either spatial order.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -22,10 +26,10 @@ nlohmann::ordered_json temporal_order(const Options& opt) {
   const int runs = opt.steps > 0 ? int(std::max(3L, opt.steps)) : 4;  // --steps: how many time steps sizes
   const double dt0 = 0.1, t_end = 0.8, required = 1.9;
   io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
-      "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0},
-      "steady": {"max_iterations": 3000, "residual_orders": 4},
+      "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "order": 1},
+      "steady": {"max_iterations": 3000, "residual_orders": 6},
       "dynamics": {"mode": "prescribed", "prescribed_shape": "smooth_start", "prescribed_amplitude_deg": 2.0,
-                   "prescribed_omega": 3.141592653589793, "inner_iterations": 400, "inner_orders": 4,
+                   "prescribed_omega": 3.141592653589793, "inner_iterations": 300, "inner_orders": 5,
                    "checkpoint_every": 0, "fields_every": 0}})",
                               "temporal-order (" + level + " capsule)");
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
@@ -57,7 +61,7 @@ nlohmann::ordered_json temporal_order(const Options& opt) {
       if (r.step % factor == 0) cm[size_t(k)].push_back(r.cm);
     });
     std::cout << "  dt " << std::setw(9) << ck.dynamics.time_step << ": " << u.steps << " steps, " << u.inner_iterations
-              << " pseudo-time iterations (" << u.inner_not_converged << " steps short of 4 orders), Cm(t_end) "
+              << " pseudo-time iterations (" << u.inner_not_converged << " steps short of 5 orders), Cm(t_end) "
               << std::setprecision(10) << u.cm << std::setprecision(6) << ", " << u.wall_seconds << " s\n" << std::flush;
     rows.push_back({{"dt", ck.dynamics.time_step}, {"steps", u.steps}, {"cm_end", u.cm},
                     {"inner_iterations", u.inner_iterations}, {"steps_inner_not_converged", u.inner_not_converged}});

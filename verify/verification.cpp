@@ -4,7 +4,7 @@
 
 namespace ft::verify {
 
-std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order"}; }
+std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
@@ -16,6 +16,7 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "gcl") return freestream_moving(opt, true);
   if (name == "deformation-limit") return deformation_limit(opt);
   if (name == "temporal-order") return temporal_order(opt);
+  if (name == "consistency") return consistency(opt);
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");

@@ -27,5 +27,7 @@ nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only);
 nlohmann::ordered_json deformation_limit(const Options& opt);
 // Observed temporal order of the dual-time scheme under prescribed pitching.
 nlohmann::ordered_json temporal_order(const Options& opt);
+// Free-oscillation trim against the rigid-mesh mode and the force-measuring method.
+nlohmann::ordered_json consistency(const Options& opt);
 
 }  // namespace ft::verify

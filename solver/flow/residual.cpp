@@ -213,6 +213,8 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
 void Residual::save(io::CheckpointWriter& w) const {
   w.put("residual.first_order_cell", first_order_cell_);
   w.put("residual.first_order_count", first_order_count_);
+  w.put("residual.freeze_state", freeze_state_);
+  w.put("residual.phi", phi_);
 }
 
 void Residual::load(io::CheckpointReader& r) {
@@ -220,6 +222,8 @@ void Residual::load(io::CheckpointReader& r) {
   if (!first_order_cell_.empty() && first_order_cell_.size() != size_t(mesh_.n_cells()))
     throw io::CheckpointError(r.path() + ": first-order flags for " + std::to_string(first_order_cell_.size()) +
                               " cells, the mesh has " + std::to_string(mesh_.n_cells()));
+  r.get("residual.freeze_state", freeze_state_);
+  r.get("residual.phi", phi_);
   r.get("residual.first_order_count", first_order_count_);
 }
 

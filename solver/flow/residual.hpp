@@ -101,7 +101,8 @@ class Residual {
   // Back to the live limiter: a time-accurate run after a steady start (its shocks move).
   void unfreeze_limiter() { freeze_state_ = Freeze::Off; }
 
-  // Checkpoint: the cells held at first order (the rest is rebuilt from the mesh and the state).
+  // Checkpoint: the cells held at first order and the limiter's freezing (the rest is rebuilt
+  // from the mesh and the state).
   void save(io::CheckpointWriter& w) const;
   void load(io::CheckpointReader& r);
 

@@ -196,6 +196,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.time_step = d["time_step"];
   c.dynamics.inner_iterations = d["inner_iterations"];
   c.dynamics.inner_orders = d["inner_orders"];
+  c.dynamics.inner_limiter = d["inner_limiter"];
   c.dynamics.trim_window = d["trim_window"];
   c.dynamics.trim_rate_tol = d["trim_rate_tol"];
   c.dynamics.trim_cm_tol = d["trim_cm_tol"];

@@ -57,6 +57,7 @@ struct Case {
     double time_step;
     int inner_iterations;
     double inner_orders;
+    std::string inner_limiter;
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
     std::string mesh_motion, spring_model;

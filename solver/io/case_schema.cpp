@@ -159,6 +159,9 @@ std::vector<SchemaKey> build() {
       integer("dynamics.inner_iterations", 40, 1, 100000, "dual_time: pseudo-time iterations per step at most"),
       num("dynamics.inner_orders", 2.0, 0, 16,
           "dual_time: a step's iterations stop when the unsteady residual has fallen this many orders"),
+      choice("dynamics.inner_limiter", "frozen", {"frozen", "live"},
+             "dual_time: the limiter in a step's iterations, frozen at the step's first residual or "
+             "recomputed at each (its switching stalls the iterations)"),
       integer("dynamics.trim_window", 500, 1, 1000000, "Steps n of the trim criterion (eq. 13)"),
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),

@@ -42,40 +42,32 @@ void AleGeometry::restore_start() {
 }
 
 void AleGeometry::to_stage(const std::vector<mesh::Vec3>& x_stage, double c, double dt) {
-  mesh::TetMesh& m = mesh_;
-  m.x = x_stage;
-  m.update_geometry();
-  const double tau = c * dt;
-  node_velocity_.resize(m.x.size());
-#pragma omp parallel for schedule(static)
-  for (mesh::Index n = 0; n < m.n_nodes(); ++n) node_velocity_[n] = (m.x[n] - x_n_[n]) / tau;
-  const mesh::Index nf = m.n_faces();
-#pragma omp parallel for schedule(static)
-  for (mesh::Index f = 0; f < nf; ++f) {
-    const auto& fn = m.face_nodes[f];
-    const double area = m.face_area[f].norm();
-    if (gcl_) {
-      swept_[f] = swept_volume(x_n_[fn[0]], x_n_[fn[1]], x_n_[fn[2]], m.x[fn[0]], m.x[fn[1]], m.x[fn[2]]);
-      face_speed_[f] = tau > 0 ? swept_[f] / (tau * area) : 0.0;
-    } else {  // naive: the mean vertex velocity at this geometry
-      const mesh::Vec3 v = ((m.x[fn[0]] - x_n_[fn[0]]) + (m.x[fn[1]] - x_n_[fn[1]]) + (m.x[fn[2]] - x_n_[fn[2]])) / (3.0 * tau);
-      face_speed_[f] = tau > 0 ? v.dot(m.face_area[f]) / area : 0.0;
-    }
-  }
-  update_volumes();
+  move(x_stage, c * dt, 1.0, 0.0);
 }
 
 void AleGeometry::to_level(const std::vector<mesh::Vec3>& x_next, double dt, bool bdf2) {
-  mesh::TetMesh& m = mesh_;
   bdf2_now_ = bdf2 && has_previous_;
-  m.x = x_next;
+  if (bdf2_now_)
+    move(x_next, dt, 1.5, -0.5);
+  else
+    move(x_next, dt, 1.0, 0.0);
+  if (!bdf2_now_) volume_prev_ = volume_n_;  // unused by backward Euler; keep it defined
+}
+
+// The mesh to x_new; over the time tau the face rates are (w_new dV^(n,new) + w_prev dV^(n-1,n))
+// / tau and the node velocities (w_new (x_new - x^n) + w_prev (x^n - x^(n-1))) / tau: the stage
+// (1, 0) or BDF2 (3/2, -1/2) difference of the volumes and the positions alike.
+void AleGeometry::move(const std::vector<mesh::Vec3>& x_new, double tau, double w_new, double w_prev) {
+  mesh::TetMesh& m = mesh_;
+  m.x = x_new;
   m.update_geometry();
   node_velocity_.resize(m.x.size());
-  // The wall's velocity: the same difference formula as the flow's time derivative.
 #pragma omp parallel for schedule(static)
-  for (mesh::Index n = 0; n < m.n_nodes(); ++n)
-    node_velocity_[n] = bdf2_now_ ? mesh::Vec3((3.0 * m.x[n] - 4.0 * x_n_[n] + x_prev_[n]) / (2.0 * dt))
-                                  : mesh::Vec3((m.x[n] - x_n_[n]) / dt);
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+    mesh::Vec3 v = w_new * (m.x[n] - x_n_[n]);
+    if (w_prev != 0.0) v += w_prev * (x_n_[n] - x_prev_[n]);
+    node_velocity_[n] = v / tau;
+  }
   const mesh::Index nf = m.n_faces();
 #pragma omp parallel for schedule(static)
   for (mesh::Index f = 0; f < nf; ++f) {
@@ -83,15 +75,15 @@ void AleGeometry::to_level(const std::vector<mesh::Vec3>& x_next, double dt, boo
     const double area = m.face_area[f].norm();
     if (gcl_) {
       swept_[f] = swept_volume(x_n_[fn[0]], x_n_[fn[1]], x_n_[fn[2]], m.x[fn[0]], m.x[fn[1]], m.x[fn[2]]);
-      const double rate = bdf2_now_ ? (1.5 * swept_[f] - 0.5 * swept_prev_[f]) / dt : swept_[f] / dt;
-      face_speed_[f] = rate / area;
-    } else {  // naive: the mean vertex velocity of the difference formula at this geometry
+      double rate = w_new * swept_[f];
+      if (w_prev != 0.0) rate += w_prev * swept_prev_[f];
+      face_speed_[f] = rate / (tau * area);
+    } else {  // naive: the mean vertex velocity at this geometry
       const mesh::Vec3 v = (node_velocity_[fn[0]] + node_velocity_[fn[1]] + node_velocity_[fn[2]]) / 3.0;
       face_speed_[f] = v.dot(m.face_area[f]) / area;
     }
   }
   update_volumes();
-  if (!bdf2_now_) volume_prev_ = volume_n_;  // unused by backward Euler; keep it defined
 }
 
 void AleGeometry::update_volumes() {

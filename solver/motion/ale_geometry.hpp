@@ -74,6 +74,7 @@ class AleGeometry {
  private:
   mesh::TetMesh& mesh_;
   bool gcl_;
+  void move(const std::vector<mesh::Vec3>& x_new, double tau, double w_new, double w_prev);
   void update_volumes();  // V^k = V^n + swept volumes, and the GCL residual
   std::vector<mesh::Vec3> x_n_, x_prev_, node_velocity_;
   std::vector<double> volume_n_, volume_k_, volume_prev_, face_speed_, swept_, swept_prev_;

@@ -139,7 +139,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   // After a step: a checkpoint when due; true when the run must stop for a stop request.
   auto after_step = [&](long steps_done, const std::function<void(io::CheckpointWriter&)>& scheme) {
     const bool stop = checkpoints.stop && *checkpoints.stop != 0;
+    const auto t_out = clock::now();
     if (stop || (checkpoints.every > 0 && steps_done % checkpoints.every == 0)) write_checkpoint(steps_done, scheme);
+    out.output_seconds += since(t_out);
     if (stop) out.stopped_by = "interrupted";
     return stop;
   };
@@ -155,7 +157,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
           << c.flow.alpha_deg + s.theta / kDeg << " deg, step " << n + 1;
         throw MeshInverted(e.str());
       }
+    const auto t_loads = clock::now();
     l = loads(q, s.theta);
+    out.dynamics_seconds += since(t_loads);
     const bool met = free && criterion.add(t, l.cm);
     out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
     out.steps = n + 1;
@@ -163,8 +167,10 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
     out.cm = l.cm;
     const bool fields_now = c.dynamics.fields_every > 0 && (n + 1) % c.dynamics.fields_every == 0;
+    const auto t_out = clock::now();
     if (row && (n % c.dynamics.history_every == 0 || met || fields_now))
       row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), met, ale.gcl_residual(), inner, drop});
+    out.output_seconds += since(t_out);
     return met;
   };
 
@@ -173,7 +179,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     // the body's angle at t^(n+1) predicted with the moments of levels n and n-1
     // (dynamics::pitch_step).
     const double dt_phys = c.dynamics.time_step;
-    timestep::DualTime dual(residual, ale, {dt_phys, c.flow.cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders});
+    timestep::DualTime dual(residual, ale, {dt_phys, c.flow.cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders,
+                                            c.dynamics.inner_limiter == "frozen"});
     std::vector<mesh::Vec3> x_next;
     double cm_prev = l.cm;  // the body was at rest before the release
     auto save = [&](io::CheckpointWriter& wr) {
@@ -194,7 +201,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       const dynamics::PitchState next = free ? dynamics::pitch_step(s, dt_phys, l.cm, cm_prev, pitch) : prescribed(t + dt_phys);
       place(next.theta, x_next);
       motion_seconds += since(t0);
+      const double geometry_before = dual.geometry_seconds();
       const int it = dual.step(q, x_next, n);
+      motion_seconds += dual.geometry_seconds() - geometry_before;
       out.inner_iterations += it;
       out.inner_max = std::max(out.inner_max, it);
       if (it == c.dynamics.inner_iterations) ++out.inner_not_converged;
@@ -215,16 +224,18 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     dynamics::PitchState s0, stage;
     double omega_prev = 0, cm_prev = 0;
     rk.set_moving_mesh(&ale, [&](int k, double ck, const std::vector<flow::State>& q_in, std::vector<mesh::Vec3>& x) {
-      const auto t0 = clock::now();
       if (k == 0) {
         s0 = s;
         omega_prev = s.omega;
         cm_prev = l.cm;
       } else if (free) {
+        const auto t_loads = clock::now();
         cm_prev = loads(q_in, stage.theta).cm;  // the moment of stage k-1
+        out.dynamics_seconds += since(t_loads);
         omega_prev = stage.omega;
       }
       stage = free ? dynamics::pitch_stage(s0, ck, dt[0], cm_prev, omega_prev, pitch) : prescribed(t + ck * dt[0]);
+      const auto t0 = clock::now();  // (the stage's ALE geometry, in RungeKutta4, counts as flow here)
       place(stage.theta, x);
       motion_seconds += since(t0);
     });
@@ -252,7 +263,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   if (out.stopped_by.empty()) out.stopped_by = "max_steps";
   out.wall_seconds = seconds_before + since(t_start);
   out.motion_seconds = motion_seconds;
-  out.flow_seconds = out.wall_seconds - motion_seconds;
+  out.flow_seconds = out.wall_seconds - motion_seconds - out.dynamics_seconds - out.output_seconds;
   return out;
 }
 

@@ -41,7 +41,10 @@ struct UnsteadyResult {
   long resumed_from = -1;  // the checkpoint's step, if resumed
   long steps = 0;
   double t = 0, alpha_deg = 0, cm = 0;
-  double wall_seconds = 0, flow_seconds = 0, motion_seconds = 0;
+  // The split of the wall time: the flow (residuals, updates), the mesh motion (springs, ALE
+  // geometry and GCL), the dynamics (the moment of each level or stage, and the pitch update),
+  // the output (history rows, fields, checkpoints). flow = wall - the others.
+  double wall_seconds = 0, flow_seconds = 0, motion_seconds = 0, dynamics_seconds = 0, output_seconds = 0;
   double max_gcl_residual = 0;
   long inner_iterations = 0;     // dual time: pseudo-time iterations in all
   int inner_max = 0;             // most in one step

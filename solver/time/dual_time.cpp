@@ -1,5 +1,6 @@
 #include "dual_time.hpp"
 
+#include <chrono>
 #include <cmath>
 
 namespace ft::timestep {
@@ -15,9 +16,11 @@ DualTime::DualTime(flow::Residual& residual, motion::AleGeometry& ale, DualTimeO
 }
 
 int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x_next, long step_index) {
+  const auto t0 = std::chrono::steady_clock::now();
   ale_.begin_step();
   ale_.to_level(x_next, options_.dt, true);
   residual_.set_wall_motion(&ale_.node_velocity());
+  geometry_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool bdf2 = ale_.bdf2_step();
   term_.a0 = bdf2 ? 1.5 : 1.0;
   const auto& vn = ale_.volume_start();
@@ -29,6 +32,10 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
     for (int v = 0; v < 5; ++v)
       term_.rest[k][v] = bdf2 ? -2.0 * vn[k] * q[k][v] + 0.5 * vp[k] * q_prev_[k][v] : -vn[k] * q[k][v];
   q_prev_ = q;
+  if (options_.freeze_limiter && residual_.config().order == 2 && residual_.config().limiter) {
+    residual_.unfreeze_limiter();
+    residual_.freeze_limiter();  // records at the first residual of the step, then frozen
+  }
   const double drop = std::pow(10.0, -options_.inner_orders);
   int it = 0;
   while (it < options_.inner_max) {

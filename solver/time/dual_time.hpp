@@ -24,6 +24,9 @@ struct DualTimeOptions {
   double cfl = 0.8;       // pseudo-time CFL number (local steps)
   int inner_max = 40;     // iterations per step at most
   double inner_orders = 2;
+  // Freeze the limiter for each step's iterations at its values of the step's first residual
+  // (Residual::freeze_limiter): the minmod switches otherwise chatter and stall the iterations.
+  bool freeze_limiter = true;
 };
 
 class DualTime {
@@ -37,6 +40,9 @@ class DualTime {
   double last_residual() const { return last_; }
   const DualTimeOptions& options() const { return options_; }
   RungeKutta4& stepper() { return rk_; }
+  // Seconds spent moving the mesh's geometry (AleGeometry::to_level: geometry, swept volumes,
+  // GCL volumes, wall velocities) in all steps so far: the GCL's share of the cost.
+  double geometry_seconds() const { return geometry_seconds_; }
   // Checkpoint: level n-1 (and the stepper's counters).
   void save(io::CheckpointWriter& w) const;
   void load(io::CheckpointReader& r);
@@ -49,7 +55,7 @@ class DualTime {
   PhysicalTimeTerm term_;
   std::vector<flow::State> q_prev_;  // Q^(n-1)
   std::vector<double> lambda_, dtau_;
-  double first_ = 0, last_ = 0;
+  double first_ = 0, last_ = 0, geometry_seconds_ = 0;
 };
 
 }  // namespace ft::timestep

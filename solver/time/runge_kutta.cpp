@@ -17,16 +17,20 @@ RungeKutta4::RungeKutta4(flow::Residual& residual)
   const auto& gas = residual.config().gas;
   const double rho_inf = fs.state()[0], p_inf = fs.pressure();
   vacuum_rho_ = kVacuumDensity * rho_inf;
+  vacuum_p_ = kVacuumDensity * p_inf;
   rho_floor_ = kVacuumFloor * rho_inf;
   p_floor_ = kVacuumFloor * p_inf;
   const double h_total = gas.gamma / (gas.gamma - 1.0) * p_inf / rho_inf + 0.5 * fs.speed() * fs.speed();
   speed_max_ = std::sqrt(2.0 * h_total);
 }
 
+bool RungeKutta4::near_vacuum(const flow::State& q) const {
+  return q[0] < vacuum_rho_ || residual_.config().gas.pressure(q) < vacuum_p_;
+}
+
 bool RungeKutta4::fix_vacuum(flow::State& q) const {
   for (double v : q)
     if (!std::isfinite(v)) return false;
-  if (q[0] >= vacuum_rho_) return false;
   const auto& gas = residual_.config().gas;
   flow::Vec3 u = flow::Vec3::Zero();
   if (q[0] > 0.0) u = flow::Vec3(q[1], q[2], q[3]) / q[0];
@@ -156,7 +160,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     if (!bad.empty()) {
       std::vector<mesh::Index> still;
       for (mesh::Index c : bad) {
-        if (q0_[c][0] < vacuum_rho_ && fix_vacuum(q[c]))  // near vacuum already at the step's start
+        if (near_vacuum(q0_[c]) && fix_vacuum(q[c]))  // near vacuum already at the step's start
           ++vacuum_cells_;
         else
           still.push_back(c);

@@ -20,8 +20,9 @@
 // capsule's shoulder at some angles) a vacuum forms. The density there decays without bound and,
 // on the isentropic expansion (p ~ rho^gamma), the internal energy becomes a vanishing part of
 // E = e + |u|^2/2, so truncation errors of any size drive the pressure negative. A cell still
-// non-physical after the fallbacks whose density is below kVacuumDensity times the free stream's,
-// at the step's start and now, is a vacuum cell (a cell that jumps there from a dense state is
+// non-physical after the fallbacks whose density or pressure was below kVacuumDensity times the
+// free stream's at the step's start is a vacuum cell (an expansion can leave a fast, cold gas
+// whose pressure, not its density, has all but vanished) (a cell that jumps there from a dense state is
 // an instability and stops the run): its density and pressure are raised to kVacuumFloor times the free stream's
 // where they are below, and its speed is capped at sqrt(2 H_inf), the largest speed an adiabatic
 // flow from the free stream can reach. Each such fix is counted (vacuum_cells()); any other
@@ -113,7 +114,9 @@ class RungeKutta4 {
   std::vector<double> dt_;
   // The vacuum fix (see above): true if q was a vacuum cell (and is now fixed).
   bool fix_vacuum(flow::State& q) const;
-  double vacuum_rho_, rho_floor_, p_floor_, speed_max_;
+  // Density or pressure below kVacuumDensity times the free stream's.
+  bool near_vacuum(const flow::State& q) const;
+  double vacuum_rho_, vacuum_p_, rho_floor_, p_floor_, speed_max_;
   std::vector<int32_t> fallback_steps_;
   std::vector<char> fell_back_;  // in this step
   long fallback_cells_ = 0;

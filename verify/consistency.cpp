@@ -1,0 +1,97 @@
+// Consistency of the trim angle between the ways of getting it, on one mesh (medium by default):
+//   free oscillation with the spring-deformed mesh (the method: the note's case 3),
+//   free oscillation with the whole mesh turning rigidly (no deformation: the reference),
+//   the force-measuring method: steady Cm at the free run's trim rounded to the degree and one
+//     degree either side of it, the zero of Cm by linear interpolation between the bracketing pair.
+// Required: free (springs) within 0.1 deg of the static trim, and within 0.05 deg of the rigid
+// mode. The free runs are the note case 3's (cases/note_case3.json) but with |Cm| <= 1e-5 instead
+// of 2e-5, so that the criterion's own tolerance (|Cm| / |dCm/dalpha|, about 0.005 deg) is small
+// against the differences compared. (The five note cases' agreement is the five-case study's spread.)
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "case_geometry.hpp"
+#include "io/case_file.hpp"
+#include "run/steady.hpp"
+#include "run/unsteady.hpp"
+#include "verification.hpp"
+
+namespace ft::verify {
+
+nlohmann::ordered_json consistency(const Options& opt) {
+  const std::string level = opt.level.empty() ? "medium" : opt.level;
+  const double tol_static = 0.1, tol_rigid = 0.05;
+  auto make_case = [&](const std::string& motion) {
+    return io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
+        "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0},
+        "dynamics": {"mode": "free", "damping": 0.03, "inertia": 0.1, "time_step": 0.1, "inner_iterations": 30,
+                     "trim_window": 10, "trim_rate_tol": 1e-4, "trim_cm_tol": 1e-5, "mesh_motion": ")" + motion + R"(", "checkpoint_every": 0,
+                     "fields_every": 0, "max_steps": 4000}})",
+                          "consistency (" + level + " capsule, " + motion + ")");
+  };
+  const io::Case c = make_case("springs");
+  const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
+  std::cout << "consistency: " << level << " capsule mesh (" << m0.n_cells() << " cells), note case 3 from 15 deg, "
+            << "|Cm| <= 1e-5\n";
+  std::vector<flow::State> q_start;
+  nlohmann::ordered_json out{{"name", "consistency"}, {"level", level}, {"cells", m0.n_cells()}};
+  double trim[2] = {NAN, NAN};
+  bool met_all = true;
+  int k = 0;
+  for (const std::string motion : {"springs", "rigid"}) {
+    const io::Case cm = make_case(motion);
+    mesh::TetMesh m = m0;
+    flow::Residual residual(m, run::flow_config_from_case(cm));
+    std::vector<flow::State> q;
+    if (q_start.empty()) {
+      q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
+      const run::SteadyResult r = run::solve_steady(residual, q, cm);
+      std::cout << "  steady start: " << r.iterations << " iterations, Cm " << r.loads.cm << "\n" << std::flush;
+      q_start = q;
+    } else {
+      q = q_start;
+    }
+    const run::UnsteadyResult u = run::run_unsteady(residual, m, q, cm, nullptr);
+    const bool met = u.stopped_by == "criterion";
+    met_all = met_all && met;
+    trim[k++] = u.alpha_deg;
+    std::cout << "  free, " << motion << ": alpha " << std::setprecision(8) << u.alpha_deg << std::setprecision(6)
+              << " deg at t = " << u.t << " (" << u.steps << " steps, " << u.stopped_by << ", " << u.wall_seconds
+              << " s)\n" << std::flush;
+    out["free_" + motion] = {{"alpha_trim_deg", u.alpha_deg}, {"criterion_met", met}, {"steps", u.steps},
+                             {"physical_time", u.t}, {"wall_seconds", u.wall_seconds}};
+  }
+  // The force-measuring method around the free run's trim.
+  const double a_mid = std::round(trim[0]);
+  std::vector<double> alphas{a_mid - 1, a_mid, a_mid + 1}, cms;
+  std::vector<flow::State> q = q_start;
+  for (double a : alphas) {
+    io::Case cs = make_case("springs");
+    cs.flow.alpha_deg = a;
+    cs.dynamics.mode = "fixed";
+    mesh::TetMesh m = m0;
+    flow::Residual residual(m, run::flow_config_from_case(cs));
+    const run::SteadyResult r = run::solve_steady(residual, q, cs);  // from the previous angle
+    cms.push_back(r.loads.cm);
+    std::cout << "  steady at " << a << " deg: Cm " << r.loads.cm << " (" << r.iterations << " iterations, "
+              << r.stopped_by << ")\n" << std::flush;
+  }
+  double trim_static = NAN;
+  for (size_t i = 0; i + 1 < alphas.size(); ++i)
+    if (cms[i] > 0 && cms[i + 1] <= 0) trim_static = alphas[i] + cms[i] * (alphas[i + 1] - alphas[i]) / (cms[i] - cms[i + 1]);
+  const double d_static = std::abs(trim[0] - trim_static), d_rigid = std::abs(trim[0] - trim[1]);
+  out["sweep"] = {{"alpha_deg", alphas}, {"cm", cms}, {"alpha_trim_deg", trim_static}};
+  out["free_minus_static_deg"] = trim[0] - trim_static;
+  out["free_minus_rigid_deg"] = trim[0] - trim[1];
+  out["tolerance_static_deg"] = tol_static;
+  out["tolerance_rigid_deg"] = tol_rigid;
+  const bool passed = met_all && d_static <= tol_static && d_rigid <= tol_rigid;
+  out["passed"] = passed;
+  std::cout << "  static trim " << trim_static << " deg; free - static " << trim[0] - trim_static << " deg (<= "
+            << tol_static << "), free - rigid " << trim[0] - trim[1] << " deg (<= " << tol_rigid << ")\n  "
+            << (passed ? "PASSED" : "FAILED") << "\n";
+  return out;
+}
+
+}  // namespace ft::verify

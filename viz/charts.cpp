@@ -1,0 +1,87 @@
+#include "charts.hpp"
+
+#include <stdexcept>
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include "offscreen.hpp"
+
+namespace ft::viz {
+
+std::array<unsigned char, 3> palette(size_t i) {
+  static const std::array<std::array<unsigned char, 3>, 10> c{{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+                                                               {214, 39, 40}, {148, 103, 189}, {140, 86, 75},
+                                                               {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
+                                                               {23, 190, 207}}};
+  return c[i % c.size()];
+}
+
+Series reference_line(const std::string& label, double y, double x0, double x1, std::array<unsigned char, 3> color) {
+  Series s;
+  s.label = label;
+  s.x = {x0, x1};
+  s.y = {y, y};
+  s.color = color;
+  s.dashed = true;
+  return s;
+}
+
+void render_chart(const Chart& c, const std::string& png) {
+  auto window = make_window(c.width, c.height);
+  vtkNew<vtkContextView> view;
+  view->SetRenderWindow(window);
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(c.title);
+  chart->GetTitleProperties()->SetFontSize(18);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(c.x_label);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(c.y_label);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(c.log_x);
+  chart->GetAxis(vtkAxis::LEFT)->SetLogScale(c.log_y);
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    chart->GetAxis(a)->GetTitleProperties()->SetFontSize(15);
+    chart->GetAxis(a)->GetLabelProperties()->SetFontSize(13);
+  }
+  std::vector<vtkSmartPointer<vtkTable>> tables;  // alive until rendered
+  for (const Series& s : c.series) {
+    if (s.x.size() != s.y.size()) throw std::invalid_argument("viz: series '" + s.label + "' has x and y of unequal length");
+    if (s.x.empty()) continue;
+    auto table = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName("x");
+    y->SetName(s.label.c_str());
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      x->InsertNextValue(s.x[i]);
+      y->InsertNextValue(s.y[i]);
+    }
+    table->AddColumn(x);
+    table->AddColumn(y);
+    tables.push_back(table);
+    vtkPlot* plot = chart->AddPlot(s.points ? vtkChart::POINTS : vtkChart::LINE);
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(s.color[0], s.color[1], s.color[2], 255);
+    plot->SetWidth(s.dashed ? 1.5f : 2.5f);
+    plot->SetLabel(s.label);
+    if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    if (s.points) vtkPlotPoints::SafeDownCast(plot)->SetMarkerSize(9);
+  }
+  write_png(window, png);
+}
+
+}  // namespace ft::viz
