@@ -77,8 +77,9 @@ check "explicit: 10 steps" grep -q '"steps": 10' "$work/explicit/summary.json"
 
 # Checkpoints: a run stopped by --max-steps, killed with SIGKILL, or stopped by SIGTERM and then
 # resumed writes the same motion history, bit for bit, as the uninterrupted run.
+# Second order, so that the limiter's per-step freezing is in the checkpoint too.
 cat >"$work/ck.json" <<JSON
-{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 2 },
   "steady": { "max_iterations": 30 },
   "dynamics": { "mode": "free", "max_steps": 12, "inner_iterations": 4, "checkpoint_every": 3, "fields_every": 5 } }
 JSON

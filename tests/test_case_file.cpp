@@ -123,6 +123,7 @@ TEST(CaseFile, EveryShippedCaseFileLoads) {
   int n = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(FREETRIM_SOURCE_DIR "/cases")) {
     if (entry.path().extension() != ".json") continue;
+    if (entry.path().filename().string().rfind("study_", 0) == 0) continue;  // studies, not cases
     EXPECT_NO_THROW(ft::io::load_case(entry.path().string())) << entry.path();
     ++n;
   }

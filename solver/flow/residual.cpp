@@ -222,9 +222,9 @@ void Residual::load(io::CheckpointReader& r) {
   if (!first_order_cell_.empty() && first_order_cell_.size() != size_t(mesh_.n_cells()))
     throw io::CheckpointError(r.path() + ": first-order flags for " + std::to_string(first_order_cell_.size()) +
                               " cells, the mesh has " + std::to_string(mesh_.n_cells()));
+  r.get("residual.first_order_count", first_order_count_);
   r.get("residual.freeze_state", freeze_state_);
   r.get("residual.phi", phi_);
-  r.get("residual.first_order_count", first_order_count_);
 }
 
 void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double>& p) {
