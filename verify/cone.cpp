@@ -21,16 +21,11 @@
 namespace ft::verify {
 
 namespace {
-io::Case cone_case(double half_angle, const std::string& level, int order) {
-  const std::string text = R"({"geometry": {"body": "cone", "cone": {"half_angle_deg": )" +
-                           std::to_string(half_angle) + R"(, "length": 1.0},
-      "center_of_gravity": [0.5, 0.0, 0.0]},
-    "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "outflow_plane_x": 0.9, "wall_size": 0.02, "growth": 0.12,
-             "max_size": 0.25, "farfield_facet_size": 0.25},
-    "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": )" +
-                           std::to_string(order) + R"(},
-    "steady": {"max_iterations": 3000, "residual_orders": 4, "cm_window": 1000000}})";
-  return io::parse_case(text, "cone" + std::to_string(int(half_angle)) + "_" + level + ".json");
+// The case file cases/validation_coneNN.json on the given level.
+io::Case cone_case(double half_angle, const std::string& level) {
+  io::Case c = io::load_case(validation_case("validation_cone" + std::to_string(int(half_angle)) + ".json"));
+  io::override_mesh_level(c, level);
+  return c;
 }
 }  // namespace
 
@@ -39,17 +34,15 @@ nlohmann::ordered_json cone(const Options& opt, double half_angle) {
   const ConeFlow exact = taylor_maccoll(4.0, half_angle);
   const std::vector<std::string> levels =
       opt.level.empty() ? std::vector<std::string>{"coarse", "medium", "fine"} : std::vector<std::string>{opt.level};
-  const int order = 2;
   std::cout << name << ": sharp cone, half-angle " << half_angle << " deg, Mach 4, zero incidence\n"
             << "  Taylor-Maccoll: shock angle " << exact.shock_angle_deg << " deg, surface Mach "
             << exact.surface_mach << ", Cp " << exact.cp << "\n";
-  nlohmann::ordered_json out{{"name", name}, {"cp_exact", exact.cp}, {"shock_angle_deg", exact.shock_angle_deg},
-                             {"order", order}};
+  nlohmann::ordered_json out{{"name", name}, {"cp_exact", exact.cp}, {"shock_angle_deg", exact.shock_angle_deg}};
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::vector<double> errors;
   double cp_last = NAN;
   for (const auto& level : levels) {
-    io::Case c = cone_case(half_angle, level, order);
+    io::Case c = cone_case(half_angle, level);
     if (opt.steps > 0) c.steady.max_iterations = opt.steps;
     const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), name + " " + level);
     flow::Residual residual(m, run::flow_config_from_case(c));

@@ -24,15 +24,11 @@ namespace ft::verify {
 namespace {
 constexpr double kMach = 4.0, kRadius = 0.5;
 
+// The case file cases/validation_sphere.json on the given level.
 io::Case sphere_case(const std::string& level) {
-  const std::string text = R"({"geometry": {"body": "sphere", "sphere": {"radius": 0.5},
-      "center_of_gravity": [0.5, 0.0, 0.0]},
-    "mesh": {"level": ")" + level + R"(", "farfield_radius": 2.0, "outflow_plane_x": 0.75,
-             "wall_size": 0.02, "growth": 0.15, "max_size": 0.25, "farfield_facet_size": 0.25,
-             "refine_centre": [-0.06, 0.0, 0.0], "refine_radius": 0.16, "refine_size": 0.006},
-    "flow": {"mach": 4.0, "alpha_deg": 0.0, "reference_velocity": "freestream", "order": 2},
-    "steady": {"max_iterations": 4000, "residual_orders": 4, "cm_window": 1000000}})";
-  return io::parse_case(text, "sphere_" + level + ".json");
+  io::Case c = io::load_case(validation_case("validation_sphere.json"));
+  io::override_mesh_level(c, level);
+  return c;
 }
 
 // Density along the x axis: linear pieces (x0, rho0) - (x1, rho1) inside the tetrahedra the axis

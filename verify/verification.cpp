@@ -4,6 +4,8 @@
 
 namespace ft::verify {
 
+std::string validation_case(const std::string& name) { return std::string(FREETRIM_SOURCE_DIR) + "/cases/" + name; }
+
 std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {

@@ -14,6 +14,8 @@ struct Options {
 };
 
 std::vector<std::string> names();
+// The path of cases/NAME in the source tree (the validation cases the programs run).
+std::string validation_case(const std::string& name);
 // Throws std::invalid_argument for an unknown name.
 nlohmann::ordered_json run(const std::string& name, const Options& opt);
 
