@@ -65,6 +65,13 @@ check "free: incomplete" grep -q '"status": "incomplete"' "$work/free/summary.js
 # Fields at steps 0, 4, 8 and the last (10), and a .pvd naming them all.
 check "free: field series" test "$(grep -c '<DataSet' "$work/free/fields.pvd")" = 4
 check "free: series files" test -f "$work/free/fields_10.vtu"
+# The report of that (unfinished) run: it says so, and every picture it links exists.
+check "report of a run" "$exe" report "$work/free"
+check "report: says the run is incomplete" grep -q "This run is incomplete" "$work/free/index.html"
+links=$(grep -o 'src="[^"]*"' "$work/free/index.html" | sed 's/src="//; s/"$//')
+missing=0; count=0
+for l in $links; do count=$((count + 1)); [ -f "$work/free/$l" ] || { missing=1; echo "FAIL: report links missing $l"; }; done
+if [ "$missing" = 0 ] && [ "$count" -ge 4 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: report links ($count)"; fi
 
 # The note's explicit scheme runs too.
 cat >"$work/explicit.json" <<JSON
