@@ -326,6 +326,9 @@ json report_sweep(const fs::path& dir, const json& sw) {
   return r.write("freetrim sweep: " + value_text(sw.value("case", json("sweep"))), provenance(dir, sw));
 }
 
+// j[k] if j has it, else null (a const json's operator[] on a missing key is undefined).
+json at(const json& j, const char* k) { return j.is_object() && j.contains(k) ? j[k] : json(); }
+
 // A verification folder: the last line of each *.log is a program's JSON result.
 json report_verify(const fs::path& dir) {
   Report r(dir);
@@ -355,21 +358,21 @@ json report_verify(const fs::path& dir) {
     checks.push_back({{"name", name}, {"passed", passed}, {"threshold", threshold}, {"measured", measured}});
   };
   for (const auto& [name, j] : results) {
-    const bool passed = j.contains("passed") ? j["passed"].get<bool>()
-                        : j.contains("status") ? j["status"] == "complete"
+    const bool passed = j.contains("passed") ? at(j, "passed").get<bool>()
+                        : j.contains("status") ? at(j, "status") == "complete"
                                                : j.value("all_converged", false);
     const std::string n = j.value("name", name);
-    if (n == "mms") add(n, passed, "L2 density order >= 1.8 (second order)", j["observed_order_l2_density"]);
-    else if (n == "cone15" || n == "cone20") add(n, passed, "station error <= 2 % on the finest mesh, decreasing", j["rel_error"]);
+    if (n == "mms") add(n, passed, "L2 density order >= 1.8 (second order)", at(j, "observed_order_l2_density"));
+    else if (n == "cone15" || n == "cone20") add(n, passed, "station error <= 2 % on the finest mesh, decreasing", at(j, "rel_error"));
     else if (n == "sphere") add(n, passed, "stand-off within 5 % of Billig", j.value("rel_error", json()));
-    else if (n == "freestream-fixed") add(n, passed, "max relative deviation < 1e-13", j["max_rel_deviation"]);
-    else if (n == "freestream-moving") add(n, passed, "<= 1e-12; GCL off >= 1e-6", {j["max_rel_deviation"], j["max_rel_deviation_gcl_off"]});
-    else if (n == "gcl") add(n, passed, "GCL residual <= 1e-13", j["max_gcl_residual"]);
+    else if (n == "freestream-fixed") add(n, passed, "max relative deviation < 1e-13", at(j, "max_rel_deviation"));
+    else if (n == "freestream-moving") add(n, passed, "<= 1e-12; GCL off >= 1e-6", {at(j, "max_rel_deviation"), at(j, "max_rel_deviation_gcl_off")});
+    else if (n == "gcl") add(n, passed, "GCL residual <= 1e-13", at(j, "max_gcl_residual"));
     else if (n == "deformation-limit") add(n, passed, "the note's model valid to >= 25 deg", j.value("models", json()).is_object() ? json("see log") : json());
-    else if (n == "temporal-order") add(n, passed, "observed order >= 1.9", j["observed_order"]);
-    else if (n == "consistency") add(n, passed, "free - static <= 0.1 deg, free - rigid <= 0.05 deg", {j["free_minus_static_deg"], j["free_minus_rigid_deg"]});
-    else if (n == "bench") add(n, true, "measured (targets: <= 400 ns 1 thread, speed-up >= 1.7, <= 2 KB/cell)", {j["ns_per_cell_stage_1t"], j["ns_per_cell_stage_2t"], j["bytes_per_cell"]});
-    else if (j.contains("study")) add(name, passed && (j["kind"] != "cases" || j.value("trim_spread_deg", 1e9) <= 0.05), j["kind"] == "cases" ? "all met; spread <= 0.05 deg" : "all runs met the criterion", j.value("trim_spread_deg", json()));
+    else if (n == "temporal-order") add(n, passed, "observed order >= 1.9", at(j, "observed_order"));
+    else if (n == "consistency") add(n, passed, "free - static <= 0.1 deg, free - rigid <= 0.05 deg", {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg")});
+    else if (n == "bench") add(n, true, "measured (targets: <= 400 ns 1 thread, speed-up >= 1.7, <= 2 KB/cell)", {at(j, "ns_per_cell_stage_1t"), at(j, "ns_per_cell_stage_2t"), at(j, "bytes_per_cell")});
+    else if (j.contains("study")) add(name, passed && (at(j, "kind") != "cases" || j.value("trim_spread_deg", 1e9) <= 0.05), at(j, "kind") == "cases" ? "all met; spread <= 0.05 deg" : "all runs met the criterion", j.value("trim_spread_deg", json()));
     else if (j.contains("table")) add(name, passed, "every angle converged", j.value("alpha_trim_deg", json()));
     else add(n, passed, "-", json());
   }

@@ -100,8 +100,8 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   ck.resume = resume;
   ck.stop = &g_stop;
   ck.save_extra = [&](io::CheckpointWriter& w) {  // where the history and the field series stood
-    hist.flush();
-    w.put("output.history_bytes", uint64_t(hist.tellp()));
+    hist.flush();  // (tellp() of an appending stream is 0 until its first write)
+    w.put("output.history_bytes", uint64_t(std::filesystem::file_size(hist_path)));
     std::vector<double> times;
     std::vector<std::string> files;
     for (const auto& [t, f] : series) times.push_back(t), files.push_back(f);

@@ -59,7 +59,7 @@ std::string number_name(double v) {
 std::vector<Member> members_of(const std::string& path, const json& st, const std::string& dir) {
   const std::string kind = st["kind"];
   std::vector<Member> out;
-  auto derived = [&](const std::string& name, const json& base) {
+  auto derived = [&](const std::string& name, const json& base, const fs::path& source_dir) {
     Member m;
     m.name = name;
     m.dir = dir + "/" + name;
@@ -67,6 +67,10 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     json j = base;
     j["name"] = name;
     j["output"]["dir"] = m.dir;
+    // A relative mesh file is relative to the case file it came from, which now lies elsewhere.
+    if (j.contains("mesh") && j["mesh"].contains("file") && j["mesh"]["file"].is_string() &&
+        fs::path(j["mesh"]["file"].get<std::string>()).is_relative())
+      j["mesh"]["file"] = (fs::absolute(source_dir) / j["mesh"]["file"].get<std::string>()).lexically_normal().string();
     std::ofstream(m.case_path) << j.dump(2) << "\n";
     return m;
   };
@@ -78,7 +82,7 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
       const std::string file = c;
       json j = read_json(file, "the case file");
       const std::string name = j.contains("name") ? j["name"].get<std::string>() : fs::path(file).stem().string();
-      out.push_back(derived(name, j));
+      out.push_back(derived(name, j, fs::path(file).parent_path()));
     }
     return out;
   }
@@ -94,7 +98,7 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
       if (!a.is_number()) bad(path, "initial_angles_deg", "each entry must be a number (degrees)");
       json j = base;
       j["flow"]["alpha_deg"] = a;
-      Member m = derived(base_name + "_alpha" + number_name(a.get<double>()), j);
+      Member m = derived(base_name + "_alpha" + number_name(a.get<double>()), j, fs::path(base_file).parent_path());
       m.alpha0 = a.get<double>();
       out.push_back(m);
     }
@@ -107,7 +111,7 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     json j = base;
     j["mesh"]["level"] = l;
     if (j["mesh"].contains("file")) j["mesh"].erase("file");
-    Member m = derived(base_name + "_" + l.get<std::string>(), j);
+    Member m = derived(base_name + "_" + l.get<std::string>(), j, fs::path(base_file).parent_path());
     m.level = l;
     out.push_back(m);
   }
@@ -214,15 +218,13 @@ json run_study(const std::string& path, int parallel_override, const std::string
   while (running.size() < size_t(parallel) && next < members.size() && !g_study_stop) start_next();
   bool forwarded = false;
   while (!running.empty()) {
+    if (g_study_stop && !forwarded) {  // (also when the signal came outside waitpid)
+      for (const auto& [p, i] : running) kill(p, SIGTERM);  // they checkpoint and stop
+      forwarded = true;
+    }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR && g_study_stop && !forwarded) {
-        for (const auto& [p, i] : running) kill(p, SIGTERM);  // they checkpoint and stop
-        forwarded = true;
-      }
-      continue;
-    }
+    if (pid < 0) continue;  // EINTR: a signal; the loop forwards it
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const size_t i = it->second;

@@ -1,5 +1,5 @@
-// Temporal order of the time-accurate scheme: the coarse (default) capsule mesh pitching about its
-// centre of gravity by a prescribed theta(t) = A (1 - cos(omega t))^2 / 4 (A = 2 deg, omega = pi:
+// Temporal order of the time-accurate scheme: the coarse (default) capsule mesh turning rigidly
+// (so that every run sees the same mesh at the same time) about its centre of gravity by a prescribed theta(t) = A (1 - cos(omega t))^2 / 4 (A = 2 deg, omega = pi:
 // the body starts from rest without an impulse, so the flow stays smooth in time), from the steady
 // solution at 15 deg, with dual time steps dt0, dt0/2, dt0/4, ... (each step converged five
 // orders). The spatial error is the same on every run, so the differences of successive runs'
@@ -28,7 +28,7 @@ nlohmann::ordered_json temporal_order(const Options& opt) {
   io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
       "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "order": 1},
       "steady": {"max_iterations": 3000, "residual_orders": 6},
-      "dynamics": {"mode": "prescribed", "prescribed_shape": "smooth_start", "prescribed_amplitude_deg": 2.0,
+      "dynamics": {"mode": "prescribed", "mesh_motion": "rigid", "prescribed_shape": "smooth_start", "prescribed_amplitude_deg": 2.0,
                    "prescribed_omega": 3.141592653589793, "inner_iterations": 300, "inner_orders": 5,
                    "checkpoint_every": 0, "fields_every": 0}})",
                               "temporal-order (" + level + " capsule)");

@@ -89,7 +89,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     wr.put("run.criterion_rate", criterion.rate());
     wr.put("run.counters", std::array<long, 3>{out.inner_iterations, long(out.inner_max), out.inner_not_converged});
     wr.put("run.max_gcl_residual", out.max_gcl_residual);
-    wr.put("run.seconds", std::array<double, 2>{seconds_before + since(t_start), motion_seconds});
+    wr.put("run.seconds", std::array<double, 4>{seconds_before + since(t_start), motion_seconds,
+                                                out.dynamics_seconds, out.output_seconds});
     wr.put("run.q", q);
     ale.save(wr);
     springs.save(wr);
@@ -121,9 +122,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     rd.get("run.counters", counters);
     out.inner_iterations = counters[0], out.inner_max = int(counters[1]), out.inner_not_converged = counters[2];
     rd.get("run.max_gcl_residual", out.max_gcl_residual);
-    std::array<double, 2> secs{};
+    std::array<double, 4> secs{};
     rd.get("run.seconds", secs);
-    seconds_before = secs[0], motion_seconds = secs[1];
+    seconds_before = secs[0], motion_seconds = secs[1], out.dynamics_seconds = secs[2], out.output_seconds = secs[3];
     rd.get("run.q", q, m.n_cells());
     ale.load(rd);  // moves the mesh to where it was
     residual.set_wall_motion(&ale.node_velocity());
@@ -131,6 +132,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     scheme(rd);
     if (checkpoints.load_extra) checkpoints.load_extra(rd);
     l = loads(q, s.theta);
+    out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
+    out.cm = l.cm;
     out.resumed_from = step;
     out.steps = step;
     out.t = t;
@@ -206,7 +209,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       motion_seconds += dual.geometry_seconds() - geometry_before;
       out.inner_iterations += it;
       out.inner_max = std::max(out.inner_max, it);
-      if (it == c.dynamics.inner_iterations) ++out.inner_not_converged;
+      if (dual.last_residual() > std::pow(10.0, -c.dynamics.inner_orders) * dual.first_residual()) ++out.inner_not_converged;
       cm_prev = l.cm;
       s = next;
       t += dt_phys;
