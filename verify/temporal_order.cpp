@@ -23,8 +23,10 @@ namespace ft::verify {
 
 nlohmann::ordered_json temporal_order(const Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
-  const int runs = opt.steps > 0 ? int(std::max(3L, opt.steps)) : 4;  // --steps: how many time steps sizes
-  const double dt0 = 0.1, t_end = 0.8, required = 1.9;
+  // --steps K: K step sizes, the finest always 0.0125, the coarsest taking 8 steps to t_end
+  // (K = 4, the default: dt 0.1 .. 0.0125 to t = 0.8; K = 3, CI: 0.05 .. 0.0125 to t = 0.4).
+  const int runs = opt.steps > 0 ? int(std::max(3L, opt.steps)) : 4;
+  const double dt0 = 0.0125 * double(1L << (runs - 1)), t_end = 8 * dt0, required = 1.9;
   io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
       "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "order": 1},
       "steady": {"max_iterations": 3000, "residual_orders": 6},
