@@ -209,7 +209,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       motion_seconds += dual.geometry_seconds() - geometry_before;
       out.inner_iterations += it;
       out.inner_max = std::max(out.inner_max, it);
-      if (dual.last_residual() > std::pow(10.0, -c.dynamics.inner_orders) * dual.first_residual()) ++out.inner_not_converged;
+      if (!dual.converged()) ++out.inner_not_converged;
       cm_prev = l.cm;
       s = next;
       t += dt_phys;

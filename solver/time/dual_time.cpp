@@ -38,13 +38,14 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
   }
   const double drop = std::pow(10.0, -options_.inner_orders);
   int it = 0;
+  converged_ = false;
   while (it < options_.inner_max) {
     time_steps(residual_, q, options_.cfl, true, lambda_, dtau_, &ale_.face_speed());
     rk_.step(q, dtau_, step_index, true);
     last_ = rk_.unsteady_residual();  // at the iteration's start
     if (it++ == 0)
       first_ = last_;
-    else if (last_ <= drop * first_)
+    else if ((converged_ = last_ <= drop * first_))
       break;
   }
   return it;

@@ -38,8 +38,8 @@ class DualTime {
   // Unsteady residual (RungeKutta4::unsteady_residual) of the step's first and last iteration.
   double first_residual() const { return first_; }
   double last_residual() const { return last_; }
-  const DualTimeOptions& options() const { return options_; }
-  RungeKutta4& stepper() { return rk_; }
+  // Whether the last step's iterations reached the drop of inner_orders.
+  bool converged() const { return converged_; }
   // Seconds spent moving the mesh's geometry (AleGeometry::to_level: geometry, swept volumes,
   // GCL volumes, wall velocities) in all steps so far: the GCL's share of the cost.
   double geometry_seconds() const { return geometry_seconds_; }
@@ -56,6 +56,7 @@ class DualTime {
   std::vector<flow::State> q_prev_;  // Q^(n-1)
   std::vector<double> lambda_, dtau_;
   double first_ = 0, last_ = 0, geometry_seconds_ = 0;
+  bool converged_ = false;
 };
 
 }  // namespace ft::timestep
