@@ -2,6 +2,7 @@
 
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -133,6 +134,14 @@ class Report {
       body_ << "<p class=\"bad\">" << html(caption) << ": not drawn (" << html(e.what()) << ")</p>\n";
       std::cout << "  " << file << ": not drawn (" << e.what() << ")\n";
     }
+  }
+  // A picture drawn elsewhere (a study's own report), shown by its relative path.
+  void figure(const std::string& file, const std::string& caption) {
+    body_ << "<figure><img src=\"" << html(file) << "\" alt=\"" << html(caption) << "\"><figcaption>" << html(caption)
+          << "</figcaption></figure>\n";
+  }
+  void link(const std::string& href, const std::string& text) {
+    body_ << "<p><a href=\"" << html(href) << "\">" << html(text) << "</a></p>\n";
   }
   json write(const std::string& title, const std::vector<std::vector<std::string>>& provenance) {
     std::ofstream out(dir_ / "index.html");
@@ -329,15 +338,189 @@ json report_sweep(const fs::path& dir, const json& sw) {
 // j[k] if j has it, else null (a const json's operator[] on a missing key is undefined).
 json at(const json& j, const char* k) { return j.is_object() && j.contains(k) ? j[k] : json(); }
 
+std::vector<double> numbers(const json& a) {
+  std::vector<double> v;
+  if (a.is_array())
+    for (const auto& e : a) v.push_back(e.is_number() ? e.get<double>() : NAN);
+  return v;
+}
+
+// One row of the checks table: what a verification program's JSON result claims and measured.
+json check_of(const std::string& log, const json& j) {
+  const std::string n = j.value("name", log);
+  const bool passed = j.contains("passed") ? j["passed"].get<bool>() : false;
+  json c{{"name", n}, {"passed", passed}};
+  auto set = [&](const std::string& threshold, const json& measured) {
+    c["threshold"] = threshold;
+    c["measured"] = measured;
+  };
+  if (n == "mms") set("L2 density order >= 1.8 (second order)", at(j, "observed_order_l2_density"));
+  else if (n == "cone15" || n == "cone20")
+    set("station error <= " + value_text(json(100 * j.value("threshold", 0.02))) + " %" +
+            (j.value("levels", json::array()).size() > 1 ? " on the finest mesh, decreasing" : " (one level)"),
+        at(j, "rel_error"));
+  else if (n == "sphere") set("stand-off within 5 % of Billig", at(j, "rel_error"));
+  else if (n == "freestream-fixed") set("max relative deviation < 1e-13", at(j, "max_rel_deviation"));
+  else if (n == "freestream-moving") set("<= 1e-12; GCL off >= 1e-6", {at(j, "max_rel_deviation"), at(j, "max_rel_deviation_gcl_off")});
+  else if (n == "gcl") set("GCL residual <= 1e-13", at(j, "max_gcl_residual"));
+  else if (n == "deformation-limit") {
+    json first = json::object();
+    for (const auto& [model, v] : j.value("models", json::object()).items()) first[model] = at(v, "first_invalid_angle_deg");
+    set("the note's model valid to >= 25 deg (first invalid angle per model)", first);
+  } else if (n == "temporal-order") set("observed order >= 1.9", at(j, "observed_order"));
+  else if (n == "consistency") set("free - static <= 0.1 deg, free - rigid <= 0.05 deg", {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg")});
+  else if (j.contains("study")) {
+    const bool quick = j.contains("max_steps");  // short runs: they end at the step limit, not at trim
+    const bool failed_none = j.value("runs_failed", 1) == 0 && at(j, "status") != "interrupted";
+    if (quick) {
+      c["passed"] = failed_none;
+      set("short runs (" + value_text(j["max_steps"]) + " steps): none failed", at(j, "runs_failed"));
+    } else if (at(j, "kind") == "cases") {
+      c["passed"] = at(j, "status") == "complete" && j.value("trim_spread_deg", 1e9) <= 0.05;
+      set("every run met the criterion; trim spread <= 0.05 deg", at(j, "trim_spread_deg"));
+    } else {
+      c["passed"] = at(j, "status") == "complete";
+      set("every run met the criterion", j.contains("richardson") ? at(j["richardson"], "alpha_trim_extrapolated_deg") : at(j, "trim_spread_deg"));
+    }
+  } else if (j.contains("table")) {  // a sweep
+    c["passed"] = j.value("all_converged", false);
+    set("every angle converged", at(j, "alpha_trim_deg"));
+  } else set("-", json());
+  return c;
+}
+
+// The free-oscillation trims a verification folder holds, each with its label and mesh size.
+std::vector<std::pair<std::string, double>> free_trims(const std::map<std::string, json>& results) {
+  std::vector<std::pair<std::string, double>> t;
+  if (results.count("consistency") && at(at(results.at("consistency"), "free_springs"), "alpha_trim_deg").is_number())
+    t.push_back({"free oscillation (consistency, " + value_text(results.at("consistency")["cells"]) + " cells)",
+                 results.at("consistency")["free_springs"]["alpha_trim_deg"].get<double>()});
+  for (const auto& [log, j] : results)
+    if (at(j, "kind") == "cases" && at(j, "trim_mean_deg").is_number() && !j.contains("max_steps")) {
+      const json& runs = j["runs"];
+      t.push_back({"free oscillation (" + log + ", mean, " + (runs.empty() ? "-" : value_text(at(runs[0], "cells"))) + " cells)",
+                   j["trim_mean_deg"].get<double>()});
+    }
+  return t;
+}
+
+void verify_pictures(Report& r, const fs::path& dir, const std::map<std::string, json>& results) {
+  auto has = [&](const char* k) { return results.count(k) > 0; };
+  if (has("mms"))
+    r.picture("mms_order.png", "Manufactured solution: L2 density error against mesh size (log-log), observed orders in the legend",
+              [&](const std::string& png) {
+                viz::Chart c{"Manufactured solution: error against mesh size", "h", "L2 error of density", {}};
+                c.log_x = c.log_y = true;
+                size_t i = 0;
+                for (const auto& [k, v] : results.at("mms").items()) {
+                  if (!v.is_object() || !v.contains("levels")) continue;
+                  viz::Series s{k + " (order " + value_text(v["observed_order_l2_density"]) + ")", {}, {}, viz::palette(i++)};
+                  for (const auto& l : v["levels"]) s.x.push_back(l["h"]), s.y.push_back(l["l2_rho"]);
+                  c.series.push_back(s);
+                }
+                viz::render_chart(c, png);
+              });
+  for (const char* cone : {"cone15", "cone20"}) {
+    if (!has(cone)) continue;
+    const json& j = results.at(cone);
+    r.picture(std::string(cone) + "_profile.png",
+              std::string("Sharp cone ") + (std::string(cone) == "cone15" ? "15" : "20") +
+                  " deg, Mach 4: surface Cp against x (azimuthal averages over bands of 0.05 L) on each mesh, and Taylor-Maccoll",
+              [&](const std::string& png) {
+                viz::Chart c{std::string("Cone ") + cone + ": surface pressure against Taylor-Maccoll", "x / L", "Cp", {}};
+                size_t i = 0;
+                for (const auto& l : j.value("levels", json::array())) {
+                  viz::Series s{value_text(l["level"]) + " (" + value_text(l["cells"]) + " cells, error " +
+                                    value_text(json(100 * l["rel_error"].get<double>())) + " %)", {}, {}, viz::palette(i++)};
+                  for (const auto& p : l["cp_profile"]) s.x.push_back(p["x"]), s.y.push_back(p["cp"]);
+                  c.series.push_back(s);
+                }
+                c.series.push_back(viz::reference_line("Taylor-Maccoll " + value_text(j["cp_exact"]), j["cp_exact"].get<double>(), 0.3, 0.8, {0, 0, 0}));
+                viz::render_chart(c, png);
+              });
+  }
+  if (has("freestream_moving"))
+    for (const std::string scheme : {"explicit", "dual time (BDF2)"}) {
+      r.picture(std::string("freestream_moving_") + (scheme == "explicit" ? "explicit" : "dual") + ".png",
+                "Free stream on moving meshes, " + scheme + ": largest relative deviation against step (explicit-step lengths), "
+                "GCL on (solid) and off (dashed); exact zeros drawn at 1e-17",
+                [&](const std::string& png) {
+                  viz::Chart c{"Free-stream preservation, " + scheme, "step", "max relative deviation", {}};
+                  c.log_y = true;
+                  size_t i = 0;
+                  for (const auto& row : results.at("freestream_moving").value("motions", json::array())) {
+                    if (row.value("scheme", "") != scheme) continue;
+                    auto floor = [](std::vector<double> v) {
+                      for (double& d : v) d = std::max(d, 1e-17);
+                      return v;
+                    };
+                    const auto steps = numbers(at(row, "history_step"));
+                    const auto color = viz::palette(i++);
+                    c.series.push_back({value_text(row["motion"]) + ", GCL", steps, floor(numbers(at(row, "history_deviation"))), color});
+                    if (row.contains("history_deviation_gcl_off"))
+                      c.series.push_back({value_text(row["motion"]) + ", GCL off", steps,
+                                          floor(numbers(row["history_deviation_gcl_off"])), color, true});
+                  }
+                  c.series.push_back(viz::reference_line("threshold 1e-12", 1e-12, 0, results.at("freestream_moving").value("steps", 1.0), {0, 0, 0}));
+                  viz::render_chart(c, png);
+                });
+    }
+  if (has("deformation_limit"))
+    r.picture("mesh_quality.png", "Smallest dihedral angle against body rotation for the three spring models", [&](const std::string& png) {
+      viz::Chart c{"Mesh quality under deformation", "body rotation [deg]", "min dihedral angle [deg]", {}};
+      size_t i = 0;
+      for (const auto& [model, v] : results.at("deformation_limit")["models"].items()) {
+        viz::Series s{model, {}, {}, viz::palette(i++)};
+        for (const auto& row : v["table"]) s.x.push_back(row["angle_deg"]), s.y.push_back(row["min_dihedral_deg"]);
+        c.series.push_back(s);
+      }
+      viz::render_chart(c, png);
+    });
+  // Cm against alpha from every sweep here, with the free-oscillation trims marked on Cm = 0.
+  std::vector<viz::Series> sweeps;
+  for (const auto& [log, j] : results)
+    if (j.contains("table") && j["table"].is_array()) {
+      viz::Series s{"static sweep (" + log + ", " + value_text(at(j, "cells")) + " cells)", {}, {}, viz::palette(sweeps.size())};
+      for (const auto& row : j["table"])
+        if (at(row, "cm").is_number()) s.x.push_back(row["alpha_deg"]), s.y.push_back(row["cm"]);
+      sweeps.push_back(s);
+    }
+  if (has("consistency") && at(results.at("consistency"), "sweep").is_object()) {
+    const json& sw = results.at("consistency")["sweep"];
+    sweeps.push_back({"static, consistency (" + value_text(results.at("consistency")["cells"]) + " cells)",
+                      numbers(sw["alpha_deg"]), numbers(sw["cm"]), viz::palette(sweeps.size()), false, true});
+  }
+  if (!sweeps.empty())
+    r.picture("cm_vs_alpha.png", "Static Cm against alpha (force-measuring method) with the free-oscillation trims marked on Cm = 0",
+              [&](const std::string& png) {
+                viz::Chart c{"Pitching moment against angle of attack", "alpha [deg]", "Cm", sweeps};
+                double lo = 1e300, hi = -1e300;
+                for (const auto& s : sweeps)
+                  for (double a : s.x) lo = std::min(lo, a), hi = std::max(hi, a);
+                c.series.push_back(viz::reference_line("Cm = 0", 0.0, lo, hi, {0, 0, 0}));
+                size_t i = 5;
+                for (const auto& [label, a] : free_trims(results))
+                  c.series.push_back({label + " " + value_text(json(a)) + " deg", {a}, {0.0}, viz::palette(i++), false, true});
+                viz::render_chart(c, png);
+              });
+  // The studies' own reports hold their pictures; the main ones are shown here too.
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "index.html"))
+      for (const char* png : {"alpha_histories.png", "trim_vs_initial_angle.png", "trim_vs_mesh.png", "cm_vs_alpha.png"})
+        if (fs::exists(e.path() / png)) r.figure(e.path().filename().string() + "/" + png, e.path().filename().string() + ": " + png);
+}
+
 // A verification folder: the last line of each *.log is a program's JSON result.
 json report_verify(const fs::path& dir) {
   Report r(dir);
-  json checks = json::array();
-  std::vector<std::vector<std::string>> rows;
+  json checks = json::array(), benchmarks = json::array();
   std::map<std::string, json> results;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() != ".log") continue;
-    std::ifstream in(e.path());
+  std::vector<std::string> logs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".log") logs.push_back(e.path().stem().string());
+  std::sort(logs.begin(), logs.end());  // the same order on every file system
+  for (const auto& name : logs) {
+    std::ifstream in(dir / (name + ".log"));
     std::string line, last;
     while (std::getline(in, line))
       if (!line.empty()) last = line;
@@ -347,67 +530,59 @@ json report_verify(const fs::path& dir) {
     } catch (const json::parse_error&) {
       j = nullptr;
     }
-    const std::string name = e.path().stem().string();
     if (!j.is_object()) {
-      checks.push_back({{"name", name}, {"passed", false}, {"measured", "no result"}});
+      checks.push_back({{"name", name}, {"passed", false}, {"threshold", "a result"}, {"measured", "no result (see " + name + ".log)"}});
       continue;
     }
     results[name] = j;
+    if (j.value("name", "") == "bench")  // a timing: measured, not checked, and not the same on a rerun
+      benchmarks.push_back({{"name", "bench"}, {"targets", "<= 400 ns/cell/stage on 1 thread, speed-up >= 1.7, <= 2 KB/cell"},
+                            {"ns_per_cell_stage_1t", at(j, "ns_per_cell_stage_1t")},
+                            {"ns_per_cell_stage_2t", at(j, "ns_per_cell_stage_2t")}, {"bytes_per_cell", at(j, "bytes_per_cell")}});
+    else
+      checks.push_back(check_of(name, j));
   }
-  auto add = [&](const std::string& name, bool passed, const std::string& threshold, const json& measured) {
-    checks.push_back({{"name", name}, {"passed", passed}, {"threshold", threshold}, {"measured", measured}});
-  };
-  for (const auto& [name, j] : results) {
-    const bool passed = j.contains("passed") ? at(j, "passed").get<bool>()
-                        : j.contains("status") ? at(j, "status") == "complete"
-                                               : j.value("all_converged", false);
-    const std::string n = j.value("name", name);
-    if (n == "mms") add(n, passed, "L2 density order >= 1.8 (second order)", at(j, "observed_order_l2_density"));
-    else if (n == "cone15" || n == "cone20") add(n, passed, "station error <= 2 % on the finest mesh, decreasing", at(j, "rel_error"));
-    else if (n == "sphere") add(n, passed, "stand-off within 5 % of Billig", j.value("rel_error", json()));
-    else if (n == "freestream-fixed") add(n, passed, "max relative deviation < 1e-13", at(j, "max_rel_deviation"));
-    else if (n == "freestream-moving") add(n, passed, "<= 1e-12; GCL off >= 1e-6", {at(j, "max_rel_deviation"), at(j, "max_rel_deviation_gcl_off")});
-    else if (n == "gcl") add(n, passed, "GCL residual <= 1e-13", at(j, "max_gcl_residual"));
-    else if (n == "deformation-limit") add(n, passed, "the note's model valid to >= 25 deg", j.value("models", json()).is_object() ? json("see log") : json());
-    else if (n == "temporal-order") add(n, passed, "observed order >= 1.9", at(j, "observed_order"));
-    else if (n == "consistency") add(n, passed, "free - static <= 0.1 deg, free - rigid <= 0.05 deg", {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg")});
-    else if (n == "bench") add(n, true, "measured (targets: <= 400 ns 1 thread, speed-up >= 1.7, <= 2 KB/cell)", {at(j, "ns_per_cell_stage_1t"), at(j, "ns_per_cell_stage_2t"), at(j, "bytes_per_cell")});
-    else if (j.contains("study")) add(name, passed && (at(j, "kind") != "cases" || j.value("trim_spread_deg", 1e9) <= 0.05), at(j, "kind") == "cases" ? "all met; spread <= 0.05 deg" : "all runs met the criterion", j.value("trim_spread_deg", json()));
-    else if (j.contains("table")) add(name, passed, "every angle converged", j.value("alpha_trim_deg", json()));
-    else add(n, passed, "-", json());
-  }
-  for (const auto& c : checks)
+  size_t failed = 0;
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : checks) {
+    failed += !c["passed"].get<bool>();
     rows.push_back({value_text(c["name"]), c["passed"].get<bool>() ? "passed" : "FAILED", value_text(c.value("threshold", json("-"))),
                     value_text(c["measured"])});
+  }
+  const json profile = read_json_file(dir / "profile.json");  // written by verify/run_all.sh
   r.heading("Checks");
+  if (profile.is_object())
+    r.paragraph("Profile: " + value_text(at(profile, "profile")) + ". " + value_text(at(profile, "description")));
+  r.paragraph(std::to_string(checks.size() - failed) + " of " + std::to_string(checks.size()) + " checks passed.");
   r.table({"check", "result", "threshold", "measured"}, rows, {1});
+  if (!benchmarks.empty()) {
+    r.heading("Benchmarks (timings: measured, not checked)");
+    std::vector<std::vector<std::string>> b;
+    for (const auto& x : benchmarks)
+      b.push_back({value_text(x["ns_per_cell_stage_1t"]), value_text(x["ns_per_cell_stage_2t"]), value_text(x["bytes_per_cell"]), value_text(x["targets"])});
+    r.table({"ns/cell/stage, 1 thread", "ns/cell/stage, 2 threads", "bytes/cell", "targets"}, b, {});
+  }
+  if (profile.is_object() && profile.contains("steps")) {
+    r.heading("Wall time of each step");
+    std::vector<std::vector<std::string>> t;
+    for (const auto& s : profile["steps"]) t.push_back({value_text(s["name"]), value_text(s["seconds"]), value_text(s["exit"])});
+    r.table({"step", "seconds", "exit status"}, t, {});
+  }
+  std::vector<std::vector<std::string>> subs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "index.html")) subs.push_back({e.path().filename().string()});
+  std::sort(subs.begin(), subs.end());
+  if (!subs.empty()) {
+    r.heading("Reports of the studies and sweeps");
+    for (const auto& s : subs) r.link(s[0] + "/index.html", s[0]);
+  }
   r.heading("Pictures");
-  if (results.count("mms"))
-    r.picture("mms_order.png", "Manufactured solution: L2 density error against mesh size (log-log)", [&](const std::string& png) {
-      viz::Chart c{"Manufactured solution: error against mesh size", "h", "L2 error of density", {}};
-      c.log_x = c.log_y = true;
-      size_t i = 0;
-      for (const auto& [k, v] : results["mms"].items()) {
-        if (!v.is_object() || !v.contains("levels")) continue;
-        viz::Series s{k + " (order " + value_text(v["observed_order_l2_density"]) + ")", {}, {}, viz::palette(i++)};
-        for (const auto& l : v["levels"]) s.x.push_back(l["h"]), s.y.push_back(l["l2_rho"]);
-        c.series.push_back(s);
-      }
-      viz::render_chart(c, png);
-    });
-  if (results.count("deformation_limit"))
-    r.picture("mesh_quality.png", "Smallest dihedral angle against body rotation for the three spring models", [&](const std::string& png) {
-      viz::Chart c{"Mesh quality under deformation", "body rotation [deg]", "min dihedral angle [deg]", {}};
-      size_t i = 0;
-      for (const auto& [model, v] : results["deformation_limit"]["models"].items()) {
-        viz::Series s{model, {}, {}, viz::palette(i++)};
-        for (const auto& row : v["table"]) s.x.push_back(row["angle_deg"]), s.y.push_back(row["min_dihedral_deg"]);
-        c.series.push_back(s);
-      }
-      viz::render_chart(c, png);
-    });
-  std::ofstream(dir / "summary.json") << json{{"checks", checks}}.dump(2) << "\n";
-  return r.write("freetrim verification", provenance(dir, json()));
+  verify_pictures(r, dir, results);
+  std::ofstream(dir / "summary.json") << json{{"checks", checks}, {"checks_failed", failed}, {"benchmarks", benchmarks}}.dump(2) << "\n";
+  json out = r.write("freetrim verification", provenance(dir, json()));
+  out["checks"] = checks.size();
+  out["checks_failed"] = failed;
+  return out;
 }
 }  // namespace
 

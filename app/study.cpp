@@ -65,6 +65,9 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     m.dir = dir + "/" + name;
     m.case_path = dir + "/" + name + ".json";
     json j = base;
+    // "overrides" is merged into every member (RFC 7386 merge patch): a study of the same cases on
+    // another mesh, or with shorter runs, without copies of the case files.
+    if (st.contains("overrides")) j.merge_patch(st["overrides"]);
     j["name"] = name;
     j["output"]["dir"] = m.dir;
     // A relative mesh file is relative to the case file it came from, which now lies elsewhere.
@@ -161,7 +164,7 @@ json run_study(const std::string& path, int parallel_override, const std::string
   const json st = read_json(path, "the study file");
   if (!st.is_object()) throw io::CaseError(path + ": a study file is one JSON object");
   const std::vector<std::string> keys{"name", "kind", "cases", "base_case", "initial_angles_deg", "levels",
-                                      "parallel", "max_steps", "output"};
+                                      "parallel", "max_steps", "overrides", "output"};
   for (const auto& [k, v] : st.items())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string near = io::closest_name(k, keys);
@@ -171,6 +174,8 @@ json run_study(const std::string& path, int parallel_override, const std::string
       (st["kind"] != "cases" && st["kind"] != "initial_angle" && st["kind"] != "mesh"))
     bad(path, "kind", "required, one of \"cases\", \"initial_angle\", \"mesh\"");
   const std::string kind = st["kind"];
+  if (st.contains("overrides") && !st["overrides"].is_object())
+    bad(path, "overrides", "must be an object of case keys, merged into every run's case");
   const std::string name = st.contains("name") ? st["name"].get<std::string>() : fs::path(path).stem().string();
   int parallel = st.contains("parallel") ? st["parallel"].get<int>() : 1;
   if (parallel_override > 0) parallel = parallel_override;
@@ -264,6 +269,8 @@ json run_study(const std::string& path, int parallel_override, const std::string
     rows.push_back(row);
   }
   json out{{"study", name}, {"kind", kind}, {"file", path}, {"runs", rows}};
+  if (max_steps > 0) out["max_steps"] = max_steps;
+  out["runs_failed"] = std::count_if(rows.begin(), rows.end(), [](const json& r) { return r["status"] == "failed"; });
   if (!trims.empty()) {
     const auto [lo, hi] = std::minmax_element(trims.begin(), trims.end());
     double mean = 0;

@@ -34,8 +34,8 @@ add_test(NAME verify_freestream_fixed_coarse
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
-# The cones on the coarse mesh alone: the 2 % bound holds on the finest level of `make verify`
-# (medium); the coarse level's station error must stay within 3 % (last line: the JSON).
+# The cones on the coarse mesh alone, not fully converged: the 2 % bound holds on the finest level
+# of `make verify` (fine); the coarse level's station error must stay within 3 % (last line: the JSON).
 add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800 --json)
 add_test(NAME verify_freestream_moving_coarse COMMAND freetrim verify freestream-moving --level coarse --steps 40)
 add_test(NAME verify_cone20_coarse COMMAND freetrim verify cone20 --level coarse --steps 1000 --json)

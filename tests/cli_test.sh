@@ -17,6 +17,15 @@ expect_error() {  # expect_error NAME EXIT_CODE PATTERN COMMAND...
     fails=$((fails + 1)); echo "FAIL: $name (exit $rc, wanted $code and '$pattern')"; cat "$work/err"; fi
 }
 
+links_resolve() {  # links_resolve DIR MIN: every src= and href= of DIR/index.html exists, at least MIN of them
+  local dir="$1" min="$2" missing=0 count=0
+  for l in $(grep -oE '(src|href)="[^"]*"' "$dir/index.html" | sed -E 's/^(src|href)="//; s/"$//'); do
+    count=$((count + 1)); [ -f "$dir/$l" ] || { missing=1; echo "FAIL: $dir/index.html links missing $l"; }
+  done
+  if [ "$missing" = 0 ] && [ "$count" -ge "$min" ]; then passes=$((passes + 1)); else
+    fails=$((fails + 1)); echo "FAIL: links of $dir/index.html ($count, wanted >= $min)"; fi
+}
+
 check "--help" "$exe" --help
 for sub in mesh run schema; do check "$sub --help" "$exe" "$sub" --help; done
 check "schema" "$exe" schema
@@ -68,10 +77,7 @@ check "free: series files" test -f "$work/free/fields_10.vtu"
 # The report of that (unfinished) run: it says so, and every picture it links exists.
 check "report of a run" "$exe" report "$work/free"
 check "report: says the run is incomplete" grep -q "This run is incomplete" "$work/free/index.html"
-links=$(grep -o 'src="[^"]*"' "$work/free/index.html" | sed 's/src="//; s/"$//')
-missing=0; count=0
-for l in $links; do count=$((count + 1)); [ -f "$work/free/$l" ] || { missing=1; echo "FAIL: report links missing $l"; }; done
-if [ "$missing" = 0 ] && [ "$count" -ge 4 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: report links ($count)"; fi
+links_resolve "$work/free" 4
 
 # The note's explicit scheme runs too.
 cat >"$work/explicit.json" <<JSON
@@ -121,12 +127,36 @@ cat >"$work/study_base.json" <<JSON
 { "name": "base", "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
   "steady": { "max_iterations": 20 }, "dynamics": { "mode": "free", "max_steps": 4, "inner_iterations": 2, "fields_every": 0 } }
 JSON
-echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angles_deg\": [10, 20], \"parallel\": 2 }" >"$work/study.json"
+echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angles_deg\": [10, 20], \"parallel\": 2, \"max_steps\": 4,
+        \"overrides\": { \"steady\": { \"max_iterations\": 12 } } }" >"$work/study.json"
 "$exe" study "$work/study.json" --out "$work/study" >"$work/out" 2>&1
 check "study: two runs in the table" test "$(grep -c '"run": "base_alpha' "$work/study/study.json")" = 2
 check "study: the runs' own folders" test -f "$work/study/base_alpha20/summary.json"
+check "study: overrides merged into each run" grep -q '"iterations": 12,' "$work/study/base_alpha20/summary.json"
+check "report of a study" "$exe" report "$work/study"
+links_resolve "$work/study" 2
 "$exe" study "$work/study.json" --out "$work/study" >"$work/study_again.log" 2>&1
 check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/study_again.log"
+# The report of a verification folder (results written by hand: the report's logic, not the
+# programs'): a failed check and a log without a result are FAILED in the table and in
+# summary.json, the study's own report is linked and its pictures shown, and the summary exits 1.
+mkdir -p "$work/verify"
+cp -r "$work/study" "$work/verify/initial_angles"
+"$exe" study "$work/study.json" --out "$work/study" --json | tail -n 1 >"$work/verify/initial_angles.log"
+echo '{"name":"freestream-moving","steps":4,"motions":[{"scheme":"explicit","motion":"whole-mesh rotation","max_rel_deviation":1e-15,"history_step":[1,2,3,4],"history_deviation":[0,1e-16,2e-16,1e-15],"history_deviation_gcl_off":[1e-5,2e-5,3e-5,4e-5]}],"max_rel_deviation":1e-15,"max_rel_deviation_gcl_off":4e-5,"passed":true}' >"$work/verify/freestream_moving.log"
+echo '{"name":"temporal-order","observed_order":1.2,"passed":false}' >"$work/verify/temporal_order.log"
+echo '{"name":"cone15","cp_exact":0.2,"levels":[{"level":"coarse","cells":10,"rel_error":0.01,"cp_profile":[{"x":0.325,"cp":0.21},{"x":0.375,"cp":0.2}]}],"rel_error":0.01,"threshold":0.03,"passed":true}' >"$work/verify/cone15.log"
+echo "a program that stopped before its result" >"$work/verify/broken.log"
+check "report of a verification folder" "$exe" report "$work/verify"
+check "verification: two checks failed" grep -q '"checks_failed": 2' "$work/verify/summary.json"
+check "verification: FAILED in the table" grep -q '>FAILED<' "$work/verify/index.html"
+check "verification: the study's report linked" grep -q 'href="initial_angles/index.html"' "$work/verify/index.html"
+check "verification: deviation against step drawn" test -f "$work/verify/freestream_moving_explicit.png"
+links_resolve "$work/verify" 5
+python3 "$src/verify/summarize.py" "$work/verify" >"$work/summary.txt" 2>&1; rc=$?
+if [ "$rc" = 1 ] && grep -q "of 5 checks passed" "$work/summary.txt"; then passes=$((passes + 1)); else
+  fails=$((fails + 1)); echo "FAIL: verification summary (exit $rc, wanted 1)"; cat "$work/summary.txt"; fi
+
 echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angle_deg\": [10] }" >"$work/study_typo.json"
 expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \
   "$exe" study "$work/study_typo.json" --out "$work/study_typo"

@@ -30,7 +30,16 @@ constexpr double kAmplitude = 10.0 * M_PI / 180.0;
 
 struct MovingRun {
   double max_rel_deviation = 0, max_gcl_residual = 0;
+  std::vector<double> history_step, history_deviation;  // deviation against (explicit-length) step, sampled
 };
+
+// The largest relative deviation of any conserved variable from the free stream.
+double deviation_from(const std::vector<flow::State>& q, const flow::State& ref) {
+  double d = 0;
+  for (const auto& c : q)
+    for (int k = 0; k < 5; ++k) d = std::max(d, std::abs(c[k] - ref[k]) / std::max(1.0, std::abs(ref[k])));
+  return d;
+}
 
 // Positions of every node at time t, for one kind of motion.
 using Motion = std::function<void(double t, std::vector<mesh::Vec3>& x)>;
@@ -52,6 +61,12 @@ MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, bool dual,
   std::vector<double> dt(q.size(), dt_cfl);
   double t = 0;
   MovingRun out;
+  const long every = std::max(1L, steps / 200);  // about 200 points of the deviation history
+  auto record = [&](long step, bool always) {
+    if (!always && step % every != 0 && step != steps) return;
+    out.history_step.push_back(double(step));
+    out.history_deviation.push_back(deviation_from(q, ref));
+  };
   if (dual) {
     // inner_orders 16: every step takes all its iterations (a uniform flow starts converged)
     timestep::DualTime stepper(residual, ale, {kDualFactor * dt_cfl, 0.8, kDualIterations, 16.0});
@@ -61,6 +76,7 @@ MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, bool dual,
       motion(t, x);
       stepper.step(q, x, s);
       out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+      record((s + 1) * kDualFactor, true);  // a tenth as many steps: every one
     }
   } else {
     timestep::RungeKutta4 rk(residual);
@@ -71,11 +87,10 @@ MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, bool dual,
       rk.step(q, dt, s);
       t += dt[0];
       out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+      record(s + 1, false);
     }
   }
-  for (const auto& c : q)
-    for (int k = 0; k < 5; ++k)
-      out.max_rel_deviation = std::max(out.max_rel_deviation, std::abs(c[k] - ref[k]) / std::max(1.0, std::abs(ref[k])));
+  out.max_rel_deviation = deviation_from(q, ref);
   return out;
 }
 }  // namespace
@@ -134,13 +149,15 @@ nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only) {
       worst = std::max(worst, on.max_rel_deviation);
       worst_gcl = std::max(worst_gcl, on.max_gcl_residual);
       nlohmann::ordered_json row{{"scheme", scheme}, {"motion", label}, {"max_rel_deviation", on.max_rel_deviation},
-                                 {"max_gcl_residual", on.max_gcl_residual}};
+                                 {"max_gcl_residual", on.max_gcl_residual},
+                                 {"history_step", on.history_step}, {"history_deviation", on.history_deviation}};
       std::cout << "  " << scheme << ", " << label << ": max relative deviation " << on.max_rel_deviation
                 << ", GCL residual " << on.max_gcl_residual;
       if (!gcl_only) {
         const MovingRun off = run_moving(m0, motion, false, dual, steps, dt);
         worst_off = std::min(worst_off, off.max_rel_deviation);
         row["max_rel_deviation_gcl_off"] = off.max_rel_deviation;
+        row["history_deviation_gcl_off"] = off.history_deviation;
         std::cout << "; GCL off: " << off.max_rel_deviation;
       }
       std::cout << "\n" << std::flush;

@@ -1,64 +1,30 @@
 #!/usr/bin/env python3
-"""The table of `make verify`: each log's last line is the program's JSON result (--json).
+"""The checks table at the end of `make verify`, from the summary.json that `freetrim report`
+wrote (the report decides what each check's threshold and measured value are; this only prints).
 
-Prints one line per check (name, passed, key figures) and exits 1 if any check failed or any log
-has no result, so that a failure is not hidden behind the logs.
+Exits 1 if any check failed or the summary is missing, so that a failure is not hidden.
 """
 import json
 import pathlib
 import sys
 
-FIGURES = {
-    "mms": ["observed_order_l2_density"],
-    "cone15": ["cp_computed", "cp_exact", "rel_error", "shock_angle_deg"],
-    "cone20": ["cp_computed", "cp_exact", "rel_error", "shock_angle_deg"],
-    "sphere": ["standoff_over_radius", "standoff_over_radius_billig", "rel_error"],
-    "freestream-fixed": ["max_rel_deviation"],
-    "bench": ["ns_per_cell_stage_1t", "ns_per_cell_stage_2t", "bytes_per_cell"],
-    "freestream-moving": ["max_rel_deviation", "max_rel_deviation_gcl_off", "max_gcl_residual"],
-    "gcl": ["max_gcl_residual"],
-    "deformation-limit": [],
-    "temporal-order": ["observed_order"],
-    "consistency": ["free_minus_static_deg", "free_minus_rigid_deg"],
-}
-# A study passes when every run met the trim criterion; the five note cases must also agree
-# within this many degrees.
-FIVE_CASE_SPREAD_DEG = 0.05
-
-
-def result_of(log):
-    lines = [l for l in log.read_text().splitlines() if l.strip()]
-    try:
-        return json.loads(lines[-1])
-    except (IndexError, json.JSONDecodeError):
-        return None
-
 
 def main(folder):
-    failed = 0
-    for log in sorted(pathlib.Path(folder).glob("*.log")):
-        r = result_of(log)
-        if r is None:
-            print(f"{log.stem:18s} NO RESULT (see {log})")
-            failed += 1
-            continue
-        if "study" in r:
-            passed = r.get("status") == "complete"
-            if r.get("kind") == "cases":
-                passed = passed and r.get("trim_spread_deg", 1e9) <= FIVE_CASE_SPREAD_DEG
-            detail = f"trim mean {r.get('trim_mean_deg')} deg, spread {r.get('trim_spread_deg')} deg"
-            if "richardson" in r:
-                g = r["richardson"]
-                detail += f", order {g['observed_order']:.3g}, extrapolated {g['alpha_trim_extrapolated_deg']:.4f} deg, GCI {100 * g['gci_fine']:.3g} %"
-        elif "table" in r:  # a sweep: passed if every angle converged
-            passed = bool(r.get("all_converged"))
-            detail = f"trim {r.get('alpha_trim_deg')} deg, {len(r['table'])} angles"
-        else:
-            passed = bool(r.get("passed"))
-            detail = ", ".join(f"{k} {r[k]:.6g}" if isinstance(r[k], (int, float)) else f"{k} {r[k]}"
-                               for k in FIGURES.get(r.get("name", ""), []) if k in r)
-        failed += not passed
-        print(f"{log.stem:18s} {'passed' if passed else 'FAILED'}  {detail}")
+    path = pathlib.Path(folder) / "summary.json"
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        print(f"no summary ({path}: {e})")
+        return 1
+    for c in summary["checks"]:
+        print(f"{c['name']:20s} {'passed' if c['passed'] else 'FAILED':7s} {c.get('threshold', '-')}: {json.dumps(c.get('measured'))}")
+    for b in summary.get("benchmarks", []):
+        print(f"{b['name']:20s} {'timing':7s} {b['ns_per_cell_stage_1t']} / {b['ns_per_cell_stage_2t']} ns per cell per stage (1 / 2 threads), {b['bytes_per_cell']} B/cell")
+    profile = pathlib.Path(folder) / "profile.json"
+    if profile.exists():
+        print(f"profile {json.loads(profile.read_text())['profile']}: {json.loads(profile.read_text())['total_seconds']} s in all")
+    failed = summary.get("checks_failed", 1)
+    print(f"{len(summary['checks']) - failed} of {len(summary['checks'])} checks passed; report: {pathlib.Path(folder) / 'index.html'}")
     return 1 if failed else 0
 
 

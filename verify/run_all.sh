@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# `make verify` and `make verify QUICK=1`: every verification program and study, each step's
+# output in OUT/NAME.log (its last line the program's JSON result), the studies' and sweeps' own
+# reports, then OUT/index.html and OUT/summary.json (`freetrim report OUT`) and the checks table.
+# Exit 1 if a check failed or a step left no result: a failure is not hidden behind the logs.
+#
+# Usage: verify/run_all.sh FREETRIM OUT full|quick
+#   full   the issues' levels (medium and fine meshes, runs to trim): hours on 2 cores
+#   quick  coarse meshes and short runs: under 15 minutes on 2 cores (CI runs it)
+set -uo pipefail
+exe=$(realpath "$1"); out="$2"; profile="${3:-full}"
+src=$(cd "$(dirname "$0")/.." && pwd)
+case "$profile" in full|quick) ;; *) echo "run_all.sh: profile must be full or quick, not '$profile'" >&2; exit 2 ;; esac
+mkdir -p "$out"
+cd "$src"
+steps=()
+t_start=$(date +%s%N)
+
+# step NAME COMMAND...: run it, output to OUT/NAME.log; its wall time and exit status are kept.
+step() {
+  local name=$1; shift
+  echo "== $name: $*"
+  local t0; t0=$(date +%s%N)
+  "$@" >"$out/$name.log" 2>&1
+  local rc=$?
+  local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+  grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
+  printf '   (%d.%03d s, exit %d)\n' $((ms / 1000)) $((ms % 1000)) "$rc"
+  steps+=("{\"name\": \"$name\", \"seconds\": $((ms / 1000)).$(printf %03d $((ms % 1000))), \"exit\": $rc}")
+}
+
+if [ "$profile" = full ]; then
+  description="The issues' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
+moving-mesh checks on the medium capsule (1000 steps), the consistency check on the medium mesh, the five \
+note cases, the initial-angle and mesh-sensitivity studies run to trim, the static sweep of note case 3."
+  verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
+  step mms               "$exe" verify mms --json
+  step freestream_fixed  "$exe" verify freestream-fixed --json
+  step cone15            "$exe" verify cone15 --json
+  step cone20            "$exe" verify cone20 --json
+  step sphere            "$exe" verify sphere --json
+  step bench             "$exe" bench --json
+  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 0:5:40 --impulsive --json --out "$out/robustness"
+  step sweep_medium      "$exe" sweep cases/note_case3.json --alpha 0:5:40 --json --out "$out/sweep_medium"
+  step freestream_moving "$exe" verify freestream-moving --json
+  step gcl               "$exe" verify gcl --level coarse --json
+  step deformation_limit "$exe" verify deformation-limit --json
+  step temporal_order    "$exe" verify temporal-order --json
+  step consistency       "$exe" verify consistency --json
+  step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
+  step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --json
+  step initial_angles    "$exe" study cases/study_initial_angles.json --out "$out/initial_angles" --json
+else
+  description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
+(3 % bound), moving-mesh checks over 100 steps, temporal order from three step sizes, the five note cases \
+and three initial angles for 10 time steps each from a 300-iteration start (no trim angles: those, the \
+sphere, the consistency check and the mesh study are in the full profile)."
+  step mms               "$exe" verify mms --level coarse --json
+  step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
+  step cone15            "$exe" verify cone15 --level coarse --json
+  step cone20            "$exe" verify cone20 --level coarse --json
+  step bench             "$exe" bench --level coarse --repeats 2 --json
+  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 0:10:40 --impulsive --json --out "$out/robustness"
+  step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
+  step gcl               "$exe" verify gcl --level coarse --steps 100 --json
+  step deformation_limit "$exe" verify deformation-limit --level coarse --json
+  step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
+  step five_cases        "$exe" study cases/study_five_cases_quick.json --out "$out/five_cases" --json
+  step initial_angles    "$exe" study cases/study_initial_angles_quick.json --out "$out/initial_angles" --json
+fi
+
+for d in "$out"/*/; do
+  if [ -f "$d/study.json" ] || [ -f "$d/sweep_summary.json" ]; then "$exe" report "$d" >/dev/null || echo "report of $d failed"; fi
+done
+total_ms=$(( ($(date +%s%N) - t_start) / 1000000 ))
+{
+  echo "{\"profile\": \"$profile\", \"description\": \"$description\","
+  echo " \"total_seconds\": $((total_ms / 1000)), \"steps\": ["
+  (IFS=,; echo "  ${steps[*]}")
+  echo "]}"
+} >"$out/profile.json"
+"$exe" report "$out"
+python3 verify/summarize.py "$out"
