@@ -131,6 +131,7 @@ class Report {
       pictures_.push_back({{"file", file}, {"seconds", s}});
       std::cout << "  " << file << " (" << std::setprecision(3) << s << " s)\n" << std::setprecision(6);
     } catch (const std::exception& e) {
+      fs::remove(dir_ / file);  // not a stale picture of an earlier report in its place
       body_ << "<p class=\"bad\">" << html(caption) << ": not drawn (" << html(e.what()) << ")</p>\n";
       std::cout << "  " << file << ": not drawn (" << e.what() << ")\n";
     }
@@ -296,6 +297,7 @@ json report_study(const fs::path& dir, const json& st) {
       for (const auto& run : st["runs"])
         if (run.contains("alpha_trim_deg") && run["alpha_trim_deg"].is_number())
           s.x.push_back(run["initial_alpha_deg"]), s.y.push_back(run["alpha_trim_deg"]);
+      if (s.x.empty()) throw std::runtime_error("no run met the trim criterion");
       viz::Chart c{"Trim angle against initial angle", "initial alpha [deg]", "alpha_trim [deg]", {s}};
       viz::render_chart(c, png);
     });
@@ -306,6 +308,7 @@ json report_study(const fs::path& dir, const json& st) {
                 for (const auto& run : st["runs"])
                   if (run.contains("alpha_trim_deg") && run["alpha_trim_deg"].is_number())
                     s.x.push_back(std::cbrt(1.0 / run["cells"].get<double>())), s.y.push_back(run["alpha_trim_deg"]);
+                if (s.x.empty()) throw std::runtime_error("no run met the trim criterion");
                 viz::Chart c{"Trim angle against mesh size", "h = N^(-1/3)", "alpha_trim [deg]", {s}};
                 if (st.contains("richardson") && st["richardson"]["alpha_trim_extrapolated_deg"].is_number())
                   c.series.push_back({"Richardson extrapolation", {0.0}, {st["richardson"]["alpha_trim_extrapolated_deg"].get<double>()}, viz::palette(3), false, true});
@@ -365,7 +368,8 @@ json check_of(const std::string& log, const json& j) {
   else if (n == "gcl") set("GCL residual <= 1e-13", at(j, "max_gcl_residual"));
   else if (n == "deformation-limit") {
     json first = json::object();
-    for (const auto& [model, v] : j.value("models", json::object()).items()) first[model] = at(v, "first_invalid_angle_deg");
+    const json models = j.value("models", json::object());  // (items() of a temporary would dangle)
+    for (const auto& [model, v] : models.items()) first[model] = at(v, "first_invalid_angle_deg");
     set("the note's model valid to >= 25 deg (first invalid angle per model)", first);
   } else if (n == "temporal-order") set("observed order >= 1.9", at(j, "observed_order"));
   else if (n == "consistency") set("free - static <= 0.1 deg, free - rigid <= 0.05 deg", {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg")});
@@ -402,6 +406,15 @@ std::vector<std::pair<std::string, double>> free_trims(const std::map<std::strin
                    j["trim_mean_deg"].get<double>()});
     }
   return t;
+}
+
+// The sub-folders that hold a report of their own (studies, sweeps), by name.
+std::vector<std::string> sub_reports(const fs::path& dir) {
+  std::vector<std::string> subs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && fs::exists(e.path() / "index.html")) subs.push_back(e.path().filename().string());
+  std::sort(subs.begin(), subs.end());
+  return subs;
 }
 
 void verify_pictures(Report& r, const fs::path& dir, const std::map<std::string, json>& results) {
@@ -503,11 +516,11 @@ void verify_pictures(Report& r, const fs::path& dir, const std::map<std::string,
                   c.series.push_back({label + " " + value_text(json(a)) + " deg", {a}, {0.0}, viz::palette(i++), false, true});
                 viz::render_chart(c, png);
               });
-  // The studies' own reports hold their pictures; the main ones are shown here too.
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory() && fs::exists(e.path() / "index.html"))
-      for (const char* png : {"alpha_histories.png", "trim_vs_initial_angle.png", "trim_vs_mesh.png", "cm_vs_alpha.png"})
-        if (fs::exists(e.path() / png)) r.figure(e.path().filename().string() + "/" + png, e.path().filename().string() + ": " + png);
+  // The studies' own reports hold their pictures; the main ones are shown here too (a sweep's Cm
+  // against alpha is in the chart above).
+  for (const auto& sub : sub_reports(dir))
+    for (const char* png : {"alpha_histories.png", "trim_vs_initial_angle.png", "trim_vs_mesh.png"})
+      if (fs::exists(dir / sub / png)) r.figure(sub + "/" + png, sub + ": " + png);
 }
 
 // A verification folder: the last line of each *.log is a program's JSON result.
@@ -568,13 +581,9 @@ json report_verify(const fs::path& dir) {
     for (const auto& s : profile["steps"]) t.push_back({value_text(s["name"]), value_text(s["seconds"]), value_text(s["exit"])});
     r.table({"step", "seconds", "exit status"}, t, {});
   }
-  std::vector<std::vector<std::string>> subs;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory() && fs::exists(e.path() / "index.html")) subs.push_back({e.path().filename().string()});
-  std::sort(subs.begin(), subs.end());
-  if (!subs.empty()) {
+  if (const auto subs = sub_reports(dir); !subs.empty()) {
     r.heading("Reports of the studies and sweeps");
-    for (const auto& s : subs) r.link(s[0] + "/index.html", s[0]);
+    for (const auto& s : subs) r.link(s + "/index.html", s);
   }
   r.heading("Pictures");
   verify_pictures(r, dir, results);
