@@ -378,7 +378,10 @@ json check_of(const std::string& log, const json& j) {
     const bool failed_none = j.value("runs_failed", 1) == 0 && at(j, "status") != "interrupted";
     if (quick) {
       c["passed"] = failed_none;
-      set("short runs (" + value_text(j["max_steps"]) + " steps): none failed", at(j, "runs_failed"));
+      json finals = json::array();  // where the short runs ended: a rerun must give the same angles
+      for (const auto& run : j.value("runs", json::array())) finals.push_back(at(run, "final_alpha_deg"));
+      set("short runs (" + value_text(j["max_steps"]) + " steps): none failed (measured: failed runs, final alphas)",
+          {at(j, "runs_failed"), finals});
     } else if (at(j, "kind") == "cases") {
       c["passed"] = at(j, "status") == "complete" && j.value("trim_spread_deg", 1e9) <= 0.05;
       set("every run met the criterion; trim spread <= 0.05 deg", at(j, "trim_spread_deg"));

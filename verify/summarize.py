@@ -3,18 +3,39 @@
 wrote (the report decides what each check's threshold and measured value are; this only prints).
 
 Exits 1 if any check failed or the summary is missing, so that a failure is not hidden.
+With --compare OTHER_FOLDER it also compares every check's measured value with the other run's
+(`make verify` twice must give identical numbers) and exits 1 on any difference.
 """
 import json
 import pathlib
 import sys
 
 
-def main(folder):
+def load(folder):
     path = pathlib.Path(folder) / "summary.json"
     try:
-        summary = json.loads(path.read_text())
+        return json.loads(path.read_text())
     except (OSError, json.JSONDecodeError) as e:
         print(f"no summary ({path}: {e})")
+        return None
+
+
+def compare(summary, other_folder):
+    other = load(other_folder)
+    if other is None:
+        return 1
+    mine = {c["name"]: c.get("measured") for c in summary["checks"]}
+    theirs = {c["name"]: c.get("measured") for c in other["checks"]}
+    differ = [n for n in sorted(set(mine) | set(theirs)) if mine.get(n) != theirs.get(n)]
+    for n in differ:
+        print(f"differs: {n}: {json.dumps(mine.get(n))} here, {json.dumps(theirs.get(n))} in {other_folder}")
+    print(f"{len(mine) - len(differ)} of {len(mine)} measured values identical to {other_folder}")
+    return 1 if differ else 0
+
+
+def main(folder, other=None):
+    summary = load(folder)
+    if summary is None:
         return 1
     for c in summary["checks"]:
         print(f"{c['name']:20s} {'passed' if c['passed'] else 'FAILED':7s} {c.get('threshold', '-')}: {json.dumps(c.get('measured'))}")
@@ -25,8 +46,17 @@ def main(folder):
         print(f"profile {json.loads(profile.read_text())['profile']}: {json.loads(profile.read_text())['total_seconds']} s in all")
     failed = summary.get("checks_failed", 1)
     print(f"{len(summary['checks']) - failed} of {len(summary['checks'])} checks passed; report: {pathlib.Path(folder) / 'index.html'}")
-    return 1 if failed else 0
+    status = 1 if failed else 0
+    if other is not None:
+        status = max(status, compare(summary, other))
+    return status
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "reports/verify"))
+    args = sys.argv[1:]
+    other = None
+    if "--compare" in args:
+        i = args.index("--compare")
+        other = args[i + 1]
+        del args[i:i + 2]
+    sys.exit(main(args[0] if args else "reports/verify/full", other))
