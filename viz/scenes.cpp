@@ -49,6 +49,16 @@ void add_title(vtkRenderer* ren, const std::string& title) {
   ren->AddActor2D(t);
 }
 
+// A line of small print at the top: what the picture shows and how it is oriented.
+void add_note(vtkRenderer* ren, const std::string& note, int height) {
+  vtkNew<vtkTextActor> t;
+  t->SetInput(note.c_str());
+  t->GetTextProperty()->SetFontSize(14);
+  t->GetTextProperty()->SetColor(0.25, 0.25, 0.25);
+  t->SetDisplayPosition(20, height - 30);
+  ren->AddActor2D(t);
+}
+
 // Side view of the body: looking along +y onto the x-z plane, x to the right, z up.
 void side_view(vtkRenderer* ren, double cx, double cz, double half_height) {
   vtkCamera* cam = ren->GetActiveCamera();
@@ -97,6 +107,9 @@ void render_surface_grid(const std::string& mesh_vtu, const std::string& title, 
   actor->GetProperty()->SetAmbient(0.35);
   actor->GetProperty()->SetDiffuse(0.65);
   add_title(ren, title);
+  surface->Update();
+  add_note(ren, std::to_string(surface->GetOutput()->GetNumberOfCells()) +
+                    " body triangles; three-quarter view from the heat-shield side, x aft, z up", height);
   write_png(window, png);
 }
 
@@ -168,12 +181,7 @@ void render_pressure(const std::string& fields_vtu, const std::string& title, co
   window->AddRenderer(ren);
   side_view(ren, 0.5, 0.0, 1.3);
   add_title(ren, title);
-  vtkNew<vtkTextActor> axes;
-  axes->SetInput("symmetry plane y = 0 and the body's far half; x aft (right), z up; lengths in D");
-  axes->GetTextProperty()->SetFontSize(14);
-  axes->GetTextProperty()->SetColor(0.25, 0.25, 0.25);
-  axes->SetDisplayPosition(20, height - 30);
-  ren->AddActor2D(axes);
+  add_note(ren, "symmetry plane y = 0 and the body's far half; x aft (right), z up; lengths in D", height);
   write_png(window, png);
 }
 
