@@ -70,6 +70,15 @@ int cmd_run(const CaseArgs& a) {
     std::cerr << "error: --resume: no " << dir << "/checkpoint.bin (nothing to resume)\n";
     return 2;
   }
+  if (a.resume) {  // a run at trim stays as it is: stepping on would run past the trim it found
+    std::ifstream in(dir + "/summary.json");
+    const auto s = nlohmann::json::parse(in, nullptr, false);
+    if (s.is_object() && s.value("criterion_met", false)) {
+      std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
+                << s.value("steps", 0L) << " steps; nothing to resume\n";
+      return 2;
+    }
+  }
   ft::io::Case mesh_case = c;
   if (a.resume) mesh_case.mesh.file = dir + "/mesh.ftm";  // the very mesh of the checkpoint
   auto step = ft::app::run_mesh_step(mesh_case, dir, true);

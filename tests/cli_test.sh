@@ -121,6 +121,16 @@ sed 's/"mode": "free"/"mode": "free", "time_integration": "explicit"/' "$work/ck
 if [ "$rc" = 3 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: resume of another scheme: exit $rc, wanted 3"; fi
 check "checkpoint mismatch named" grep -q "a checkpoint of a 'dual_time free springs' run" "$work/ck_a/summary.json"
 expect_error "resume without a run" 2 'nothing to resume' "$exe" run "$work/ck.json" --out "$work/none" --resume
+# A run that met the trim criterion (tolerances so wide that it does at once) is not resumed.
+cat >"$work/met.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 10 },
+  "dynamics": { "mode": "free", "max_steps": 8, "inner_iterations": 2, "trim_window": 2, "trim_rate_tol": 1,
+                "trim_cm_tol": 1, "fields_every": 0 } }
+JSON
+check "criterion met at once" "$exe" run "$work/met.json" --out "$work/met"
+check "criterion met: in the summary" grep -q '"criterion_met": true' "$work/met/summary.json"
+expect_error "resume of a run at trim" 2 'met the trim criterion after' "$exe" run "$work/met.json" --out "$work/met" --resume
 
 # A study: two initial angles in parallel processes; run again, it keeps what finished.
 cat >"$work/study_base.json" <<JSON
@@ -134,7 +144,7 @@ check "study: two runs in the table" test "$(grep -c '"run": "base_alpha' "$work
 check "study: the runs' own folders" test -f "$work/study/base_alpha20/summary.json"
 check "study: overrides merged into each run" grep -q '"iterations": 12,' "$work/study/base_alpha20/summary.json"
 check "report of a study" "$exe" report "$work/study"
-links_resolve "$work/study" 2
+links_resolve "$work/study" 1
 "$exe" study "$work/study.json" --out "$work/study" >"$work/study_again.log" 2>&1
 check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/study_again.log"
 # The report of a verification folder (results written by hand: the report's logic, not the

@@ -39,34 +39,35 @@ NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights wei
     for (mesh::Index k = k0; k < k1; ++k) sum += weight_[k];
     for (mesh::Index k = k0; k < k1; ++k) weight_[k] /= sum;
   }
-  // Wall nodes and their normals (area-weighted mean of the wall faces around them).
-  std::vector<Vec3> normal(size_t(m.n_nodes()), Vec3::Zero());
-  std::vector<char> on_wall(size_t(m.n_nodes()), 0);
+  // Wall nodes, the wall faces, and each node's place in the wall list.
+  wall_index_.assign(size_t(m.n_nodes()), -1);
   for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
     if (m.boundary_tag[f - m.n_interior_faces] != wall_tag) continue;
-    for (mesh::Index n : m.face_nodes[f]) {
-      normal[n] += m.face_area[f];
-      on_wall[n] = 1;
-    }
+    wall_face_.push_back(f);
+    for (mesh::Index n : m.face_nodes[f]) wall_index_[n] = 0;
   }
   for (mesh::Index n = 0; n < m.n_nodes(); ++n)
-    if (on_wall[n]) {
+    if (wall_index_[n] == 0) {
+      wall_index_[n] = mesh::Index(wall_node_.size());
       wall_node_.push_back(n);
-      wall_normal_.push_back(normal[n].normalized());
     }
+  wall_normal_.resize(wall_node_.size());
+  compute_wall_normals();
+}
+
+// Area-weighted mean of the normals of the wall faces around each wall node, unit length.
+void NodalAverage::compute_wall_normals() {
+  const mesh::TetMesh& m = mesh_;
+  std::fill(wall_normal_.begin(), wall_normal_.end(), Vec3::Zero());
+  for (mesh::Index f : wall_face_)
+    for (mesh::Index n : m.face_nodes[f]) wall_normal_[size_t(wall_index_[n])] += m.face_area[f];
+  for (Vec3& v : wall_normal_) v.normalize();
 }
 
 void NodalAverage::update_wall(const std::vector<Vec3>& node_velocity) {
-  const mesh::TetMesh& m = mesh_;
-  std::vector<Vec3> normal(size_t(m.n_nodes()), Vec3::Zero());
-  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
-    if (m.boundary_tag[f - m.n_interior_faces] == wall_tag_)
-      for (mesh::Index n : m.face_nodes[f]) normal[n] += m.face_area[f];
+  compute_wall_normals();  // from the moved mesh's face areas; no allocation after the first call
   wall_velocity_.resize(wall_node_.size());
-  for (size_t i = 0; i < wall_node_.size(); ++i) {
-    wall_normal_[i] = normal[wall_node_[i]].normalized();
-    wall_velocity_[i] = node_velocity[wall_node_[i]];
-  }
+  for (size_t i = 0; i < wall_node_.size(); ++i) wall_velocity_[i] = node_velocity[wall_node_[i]];
 }
 
 void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell,

@@ -56,7 +56,10 @@ class NodalAverage {
  private:
   const mesh::TetMesh& mesh_;
   std::vector<double> weight_;        // aligned with mesh.node_cells
+  void compute_wall_normals();
   std::vector<mesh::Index> wall_node_;
+  std::vector<mesh::Index> wall_face_;   // boundary faces with the wall tag
+  std::vector<mesh::Index> wall_index_;  // per node: its place in wall_node_, -1 if not on the wall
   std::vector<Vec3> wall_normal_;     // unit, per wall node
   std::vector<Vec3> wall_velocity_;   // per wall node (empty: fixed wall)
   int32_t wall_tag_;
