@@ -195,6 +195,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.time_integration = d["time_integration"];
   c.dynamics.time_step = d["time_step"];
   c.dynamics.inner_iterations = d["inner_iterations"];
+  c.dynamics.inner_cfl = d["inner_cfl"];
   c.dynamics.inner_orders = d["inner_orders"];
   c.dynamics.inner_limiter = d["inner_limiter"];
   c.dynamics.trim_window = d["trim_window"];
