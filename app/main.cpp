@@ -70,13 +70,25 @@ int cmd_run(const CaseArgs& a) {
     std::cerr << "error: --resume: no " << dir << "/checkpoint.bin (nothing to resume)\n";
     return 2;
   }
-  if (a.resume) {  // a run at trim stays as it is: stepping on would run past the trim it found
-    std::ifstream in(dir + "/summary.json");
+  if (a.resume) {
+    // A run at trim stays as it is (stepping on would run past the trim it found), unless the
+    // case now asks for another criterion: then the motion goes on, bit for bit as if the run
+    // had had that criterion from the start (the criterion does not act on the motion).
+    std::ifstream in(dir + "/summary.json"), in_case(dir + "/case.json");
     const auto s = nlohmann::json::parse(in, nullptr, false);
+    const auto before = nlohmann::json::parse(in_case, nullptr, false);
     if (s.is_object() && s.value("criterion_met", false)) {
-      std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
-                << s.value("steps", 0L) << " steps; nothing to resume\n";
-      return 2;
+      bool same = true;
+      for (const char* k : {"trim_window", "trim_rate_tol", "trim_cm_tol"})
+        same = same && before.is_object() && before.contains("dynamics") && before["dynamics"].contains(k) &&
+               before["dynamics"][k] == c.resolved["dynamics"][k];
+      if (same) {
+        std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
+                  << s.value("steps", 0L) << " steps; nothing to resume\n";
+        return 2;
+      }
+      std::cout << "the run met its trim criterion after " << s.value("steps", 0L)
+                << " steps; going on to this case's (dynamics.trim_*)\n";
     }
   }
   ft::io::Case mesh_case = c;

@@ -131,6 +131,14 @@ JSON
 check "criterion met at once" "$exe" run "$work/met.json" --out "$work/met"
 check "criterion met: in the summary" grep -q '"criterion_met": true' "$work/met/summary.json"
 expect_error "resume of a run at trim" 2 'met the trim criterion after' "$exe" run "$work/met.json" --out "$work/met" --resume
+# ... unless the case now asks for another criterion: the motion then goes on as if the run had
+# had that criterion from the start (the rows but their criterion column are the same bits).
+sed 's/"trim_cm_tol": 1,/"trim_cm_tol": 1e-9,/' "$work/met.json" >"$work/strict.json"
+check "resume at trim with a stricter criterion" "$exe" run "$work/strict.json" --out "$work/met" --resume
+check "stricter criterion: on to max_steps" grep -q '"steps": 8' "$work/met/summary.json"
+check "stricter criterion: uninterrupted run" "$exe" run "$work/strict.json" --out "$work/strict"
+check "stricter criterion: same motion" cmp <(cut -d, -f1-8,10- "$work/met/history_motion.csv") \
+  <(cut -d, -f1-8,10- "$work/strict/history_motion.csv")
 
 # A study: two initial angles in parallel processes; run again, it keeps what finished.
 cat >"$work/study_base.json" <<JSON
