@@ -218,7 +218,9 @@ int main(int argc, char** argv) {
     if (*study) {
       const auto result = ft::app::run_study(study_path, study_parallel, study_out);
       if (study_json) std::cout << result.dump() << "\n";
-      return result["status"] == "interrupted" ? 4 : result["status"] == "complete" ? 0 : 1;
+      // 0: every run met the criterion, or (a study of short runs, "max_steps") none failed
+      const bool short_runs_ok = result.contains("max_steps") && result["runs_failed"] == 0;
+      return result["status"] == "interrupted" ? 4 : result["status"] == "complete" || short_runs_ok ? 0 : 1;
     }
     if (*bench) {
       const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);

@@ -160,9 +160,10 @@ std::vector<SchemaKey> build() {
       num("dynamics.inner_cfl", 0.8, 0, 10, "dual_time: CFL number of the pseudo-time iterations (local steps)", kExclusive),
       num("dynamics.inner_orders", 2.0, 0, 16,
           "dual_time: a step's iterations stop when the unsteady residual has fallen this many orders"),
-      choice("dynamics.inner_limiter", "frozen", {"frozen", "live"},
-             "dual_time: the limiter in a step's iterations, frozen at the step's first residual or "
-             "recomputed at each (its switching stalls the iterations)"),
+      choice("dynamics.inner_limiter", "frozen", {"frozen", "live", "steady"},
+             "dual_time: the limiter in a step's iterations, frozen at the step's first residual, "
+             "recomputed at each (its switching stalls the iterations), or kept as the steady start "
+             "froze it for the whole motion (a diagnostic: the limiter then does not follow the shocks)"),
       integer("dynamics.trim_window", 500, 1, 1000000, "Steps n of the trim criterion (eq. 13)"),
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),

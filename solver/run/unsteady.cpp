@@ -69,7 +69,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   flow::Loads l = loads(q, 0.0);
   dynamics::TrimCriterion criterion(c.dynamics.trim_window, c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol);
   UnsteadyResult out;
-  residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
+  if (c.dynamics.inner_limiter != "steady")
+    residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
 
   // Checkpoints: the run's own state, then the scheme's (`scheme`), then the caller's.
   const std::string kind = c.dynamics.time_integration + " " + c.dynamics.mode + " " + c.dynamics.mesh_motion;
