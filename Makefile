@@ -20,7 +20,7 @@ JOBS       ?= 2
 STEPS      ?=
 CASE       ?= cases/note_case3.json
 # make verify QUICK=1: the quick profile (reports/verify/quick); otherwise the full one (reports/verify/full)
-PROFILE    := $(if $(QUICK),quick,full)
+PROFILE    := $(if $(filter-out 0 no,$(QUICK)),quick,full)
 
 # Debian 12 packages the project needs (shared/notes/platform.md).
 DEPS = cmake g++ make pkg-config python3 time libvtk9-dev libosmesa6-dev libcgal-dev libeigen3-dev \

@@ -78,17 +78,24 @@ int cmd_run(const CaseArgs& a) {
     const auto s = nlohmann::json::parse(in, nullptr, false);
     const auto before = nlohmann::json::parse(in_case, nullptr, false);
     if (s.is_object() && s.value("criterion_met", false)) {
-      bool same = true;
-      for (const char* k : {"trim_window", "trim_rate_tol", "trim_cm_tol"})
-        same = same && before.is_object() && before.contains("dynamics") && before["dynamics"].contains(k) &&
-               before["dynamics"][k] == c.resolved["dynamics"][k];
-      if (same) {
+      // Going on is the same motion only for the same window with tolerances as strict or
+      // stricter (a looser one would have stopped earlier; another window holds other samples).
+      const auto& d = c.resolved["dynamics"];
+      const bool known = before.is_object() && before.contains("dynamics") && before["dynamics"].is_object();
+      const auto old_d = known ? before["dynamics"] : nlohmann::json::object();
+      const bool stricter = known && old_d.value("trim_window", -1) == d["trim_window"].get<int>() &&
+                            d["trim_rate_tol"].get<double>() <= old_d.value("trim_rate_tol", 0.0) &&
+                            d["trim_cm_tol"].get<double>() <= old_d.value("trim_cm_tol", 0.0) &&
+                            (d["trim_rate_tol"].get<double>() < old_d.value("trim_rate_tol", 0.0) ||
+                             d["trim_cm_tol"].get<double>() < old_d.value("trim_cm_tol", 0.0));
+      if (!stricter) {
         std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
-                  << s.value("steps", 0L) << " steps; nothing to resume\n";
+                  << s.value("steps", 0L) << " steps; nothing to resume (only a stricter "
+                  << "dynamics.trim_rate_tol or trim_cm_tol with the same trim_window goes on)\n";
         return 2;
       }
       std::cout << "the run met its trim criterion after " << s.value("steps", 0L)
-                << " steps; going on to this case's (dynamics.trim_*)\n";
+                << " steps; going on to this case's stricter one\n";
     }
   }
   ft::io::Case mesh_case = c;

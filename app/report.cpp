@@ -131,7 +131,8 @@ class Report {
       pictures_.push_back({{"file", file}, {"seconds", s}});
       std::cout << "  " << file << " (" << std::setprecision(3) << s << " s)\n" << std::setprecision(6);
     } catch (const std::exception& e) {
-      fs::remove(dir_ / file);  // not a stale picture of an earlier report in its place
+      std::error_code ignored;
+      fs::remove(dir_ / file, ignored);  // not a stale picture of an earlier report in its place
       body_ << "<p class=\"bad\">" << html(caption) << ": not drawn (" << html(e.what()) << ")</p>\n";
       std::cout << "  " << file << ": not drawn (" << e.what() << ")\n";
     }
@@ -350,8 +351,8 @@ std::vector<double> numbers(const json& a) {
 
 // One row of the checks table: what a verification program's JSON result claims and measured.
 json check_of(const std::string& log, const json& j) {
-  const std::string n = j.value("name", log);
-  const bool passed = j.contains("passed") ? j["passed"].get<bool>() : false;
+  const std::string n = at(j, "name").is_string() ? j["name"].get<std::string>() : log;
+  const bool passed = at(j, "passed") == true;
   json c{{"name", n}, {"passed", passed}};
   auto set = [&](const std::string& threshold, const json& measured) {
     c["threshold"] = threshold;
@@ -399,7 +400,8 @@ json check_of(const std::string& log, const json& j) {
 // The free-oscillation trims a verification folder holds, each with its label and mesh size.
 std::vector<std::pair<std::string, double>> free_trims(const std::map<std::string, json>& results) {
   std::vector<std::pair<std::string, double>> t;
-  if (results.count("consistency") && at(at(results.at("consistency"), "free_springs"), "alpha_trim_deg").is_number())
+  if (results.count("consistency") && at(at(results.at("consistency"), "free_springs"), "criterion_met") == true &&
+      at(results.at("consistency")["free_springs"], "alpha_trim_deg").is_number())
     t.push_back({"free oscillation (consistency, " + value_text(results.at("consistency")["cells"]) + " cells)",
                  results.at("consistency")["free_springs"]["alpha_trim_deg"].get<double>()});
   for (const auto& [log, j] : results)
@@ -551,7 +553,7 @@ json report_verify(const fs::path& dir) {
       continue;
     }
     results[name] = j;
-    if (j.value("name", "") == "bench")  // a timing: measured, not checked, and not the same on a rerun
+    if (at(j, "name") == "bench")  // a timing: measured, not checked, and not the same on a rerun
       benchmarks.push_back({{"name", "bench"}, {"targets", "<= 400 ns/cell/stage on 1 thread, speed-up >= 1.7, <= 2 KB/cell"},
                             {"ns_per_cell_stage_1t", at(j, "ns_per_cell_stage_1t")},
                             {"ns_per_cell_stage_2t", at(j, "ns_per_cell_stage_2t")}, {"bytes_per_cell", at(j, "bytes_per_cell")}});
@@ -581,7 +583,7 @@ json report_verify(const fs::path& dir) {
   if (profile.is_object() && profile.contains("steps")) {
     r.heading("Wall time of each step");
     std::vector<std::vector<std::string>> t;
-    for (const auto& s : profile["steps"]) t.push_back({value_text(s["name"]), value_text(s["seconds"]), value_text(s["exit"])});
+    for (const auto& s : profile["steps"]) t.push_back({value_text(at(s, "name")), value_text(at(s, "seconds")), value_text(at(s, "exit"))});
     r.table({"step", "seconds", "exit status"}, t, {});
   }
   if (const auto subs = sub_reports(dir); !subs.empty()) {

@@ -65,9 +65,6 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     m.dir = dir + "/" + name;
     m.case_path = dir + "/" + name + ".json";
     json j = base;
-    // "overrides" is merged into every member (RFC 7386 merge patch): a study of the same cases on
-    // another mesh, or with shorter runs, without copies of the case files.
-    if (st.contains("overrides")) j.merge_patch(st["overrides"]);
     j["name"] = name;
     j["output"]["dir"] = m.dir;
     // A relative mesh file is relative to the case file it came from, which now lies elsewhere.
@@ -77,13 +74,19 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     std::ofstream(m.case_path) << j.dump(2) << "\n";
     return m;
   };
+  // "overrides" is merged into every case before the study varies it (RFC 7386 merge patch): the
+  // same cases on another mesh, or with shorter runs, without copies of the case files.
+  auto patched = [&](json j) {
+    if (st.contains("overrides")) j.merge_patch(st["overrides"]);
+    return j;
+  };
   if (kind == "cases") {
     if (!st.contains("cases") || !st["cases"].is_array() || st["cases"].empty())
       bad(path, "cases", "a non-empty list of case files is required for kind \"cases\"");
     for (const auto& c : st["cases"]) {
       if (!c.is_string()) bad(path, "cases", "each entry must be a case file's path");
       const std::string file = c;
-      json j = read_json(file, "the case file");
+      const json j = patched(read_json(file, "the case file"));
       const std::string name = j.contains("name") ? j["name"].get<std::string>() : fs::path(file).stem().string();
       out.push_back(derived(name, j, fs::path(file).parent_path()));
     }
@@ -92,7 +95,7 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
   if (!st.contains("base_case") || !st["base_case"].is_string())
     bad(path, "base_case", "the base case file is required for kind \"" + kind + "\"");
   const std::string base_file = st["base_case"];
-  const json base = read_json(base_file, "the base case");
+  const json base = patched(read_json(base_file, "the base case"));
   const std::string base_name = base.contains("name") ? base["name"].get<std::string>() : fs::path(base_file).stem().string();
   if (kind == "initial_angle") {
     if (!st.contains("initial_angles_deg") || !st["initial_angles_deg"].is_array() || st["initial_angles_deg"].empty())
@@ -270,7 +273,11 @@ json run_study(const std::string& path, int parallel_override, const std::string
   }
   json out{{"study", name}, {"kind", kind}, {"file", path}, {"runs", rows}};
   if (max_steps > 0) out["max_steps"] = max_steps;
-  out["runs_failed"] = std::count_if(rows.begin(), rows.end(), [](const json& r) { return r["status"] == "failed"; });
+  // Failed: every run that did not end as a run ends (criterion met, or its step limit): "failed",
+  // and "running" or "not run" left by a crash or a kill.
+  out["runs_failed"] = std::count_if(rows.begin(), rows.end(), [](const json& r) {
+    return r["status"] != "complete" && r["status"] != "incomplete";
+  });
   if (!trims.empty()) {
     const auto [lo, hi] = std::minmax_element(trims.begin(), trims.end());
     double mean = 0;

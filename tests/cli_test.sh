@@ -134,6 +134,8 @@ expect_error "resume of a run at trim" 2 'met the trim criterion after' "$exe" r
 # ... unless the case now asks for another criterion: the motion then goes on as if the run had
 # had that criterion from the start (the rows but their criterion column are the same bits).
 sed 's/"trim_cm_tol": 1,/"trim_cm_tol": 1e-9,/' "$work/met.json" >"$work/strict.json"
+sed 's/"trim_window": 2,/"trim_window": 3,/' "$work/strict.json" >"$work/window.json"
+expect_error "resume at trim with another window" 2 'only a stricter' "$exe" run "$work/window.json" --out "$work/met" --resume
 check "resume at trim with a stricter criterion" "$exe" run "$work/strict.json" --out "$work/met" --resume
 check "stricter criterion: on to max_steps" grep -q '"steps": 8' "$work/met/summary.json"
 check "stricter criterion: uninterrupted run" "$exe" run "$work/strict.json" --out "$work/strict"

@@ -8,20 +8,26 @@
 #   full   the issues' levels (medium and fine meshes, runs to trim): hours on 2 cores
 #   quick  coarse meshes and short runs: under 15 minutes on 2 cores (CI runs it)
 set -uo pipefail
-exe=$(realpath "$1"); out="$2"; profile="${3:-full}"
+exe=$(realpath "$1"); out=$(realpath -m "$2"); profile="${3:-full}"
 src=$(cd "$(dirname "$0")/.." && pwd)
 case "$profile" in full|quick) ;; *) echo "run_all.sh: profile must be full or quick, not '$profile'" >&2; exit 2 ;; esac
 mkdir -p "$out"
+# Nothing of an earlier call may stand in for this one's results: its logs and summary go. The
+# full profile's studies keep their finished runs (hours; they resume); the quick profile's
+# are recomputed, as they are short.
+rm -f "$out"/*.log "$out"/*.err "$out/summary.json" "$out/profile.json" "$out/index.html"
+[ "$profile" = quick ] && rm -rf "$out/five_cases" "$out/initial_angles" "$out/robustness"
 cd "$src"
 steps=()
 t_start=$(date +%s%N)
 
-# step NAME COMMAND...: run it, output to OUT/NAME.log; its wall time and exit status are kept.
+# step NAME COMMAND...: run it, stdout to OUT/NAME.log (its last line the JSON result), stderr to
+# OUT/NAME.err; its wall time and exit status are kept.
 step() {
   local name=$1; shift
   echo "== $name: $*"
   local t0; t0=$(date +%s%N)
-  "$@" >"$out/$name.log" 2>&1
+  "$@" >"$out/$name.log" 2>"$out/$name.err"
   local rc=$?
   local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
   grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
@@ -78,5 +84,5 @@ total_ms=$(( ($(date +%s%N) - t_start) / 1000000 ))
   (IFS=,; echo "  ${steps[*]}")
   echo "]}"
 } >"$out/profile.json"
-"$exe" report "$out"
+"$exe" report "$out" || { echo "run_all.sh: the report of $out failed" >&2; exit 1; }
 python3 verify/summarize.py "$out"

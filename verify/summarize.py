@@ -57,6 +57,8 @@ if __name__ == "__main__":
     other = None
     if "--compare" in args:
         i = args.index("--compare")
+        if i + 1 >= len(args):
+            sys.exit("usage: summarize.py [FOLDER] [--compare OTHER_FOLDER]")
         other = args[i + 1]
         del args[i:i + 2]
     sys.exit(main(args[0] if args else "reports/verify/full", other))

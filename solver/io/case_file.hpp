@@ -56,7 +56,7 @@ struct Case {
     std::string time_integration;
     double time_step;
     int inner_iterations;
-    double inner_cfl;  // CFL number of the pseudo-time iterations
+    double inner_cfl;  // CFL number of the pseudo-time iterations (0: flow.cfl)
     double inner_orders;
     std::string inner_limiter;
     int trim_window;

@@ -157,7 +157,7 @@ std::vector<SchemaKey> build() {
              "explicit four-stage Runge-Kutta with a global CFL step"),
       num("dynamics.time_step", 0.05, 0, 1e3, "dual_time: physical time step [D / U_ref]", kExclusive),
       integer("dynamics.inner_iterations", 40, 1, 100000, "dual_time: pseudo-time iterations per step at most"),
-      num("dynamics.inner_cfl", 0.8, 0, 10, "dual_time: CFL number of the pseudo-time iterations (local steps)", kExclusive),
+      num("dynamics.inner_cfl", 0.0, 0, 10, "dual_time: CFL number of the pseudo-time iterations (local steps; 0: flow.cfl)"),
       num("dynamics.inner_orders", 2.0, 0, 16,
           "dual_time: a step's iterations stop when the unsteady residual has fallen this many orders"),
       choice("dynamics.inner_limiter", "frozen", {"frozen", "live", "steady"},

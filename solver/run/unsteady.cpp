@@ -183,7 +183,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     // the body's angle at t^(n+1) predicted with the moments of levels n and n-1
     // (dynamics::pitch_step).
     const double dt_phys = c.dynamics.time_step;
-    timestep::DualTime dual(residual, ale, {dt_phys, c.dynamics.inner_cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders,
+    timestep::DualTime dual(residual, ale, {dt_phys, c.dynamics.inner_cfl > 0 ? c.dynamics.inner_cfl : c.flow.cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders,
                                             c.dynamics.inner_limiter == "frozen"});
     std::vector<mesh::Vec3> x_next;
     double cm_prev = l.cm;  // the body was at rest before the release
