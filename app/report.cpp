@@ -168,7 +168,8 @@ class Report {
 constexpr double kNoteComputed = 20.40, kNoteForce = 21.70, kNoteFree = 18.75;  // capsule.md
 
 // The angle-of-attack history of one or more runs, with the note's figures as reference lines.
-void alpha_chart(const std::vector<std::pair<std::string, fs::path>>& runs, double trim, const std::string& png) {
+void alpha_chart(const std::vector<std::pair<std::string, fs::path>>& runs, double trim, const std::string& trim_label,
+                 const std::string& png) {
   viz::Chart c;
   c.title = "Angle of attack, free oscillation";
   c.x_label = "t [D / U_ref]";
@@ -183,7 +184,7 @@ void alpha_chart(const std::vector<std::pair<std::string, fs::path>>& runs, doub
     c.series.push_back(s);
   }
   if (c.series.empty()) throw std::runtime_error("no motion history (history_motion.csv)");
-  if (std::isfinite(trim)) c.series.push_back(viz::reference_line("computed trim " + value_text(trim) + " deg", trim, 0, t_max, {0, 0, 0}));
+  if (std::isfinite(trim)) c.series.push_back(viz::reference_line(trim_label + " " + value_text(trim) + " deg", trim, 0, t_max, {0, 0, 0}));
   c.series.push_back(viz::reference_line("note: computed 20.40 deg", kNoteComputed, 0, t_max, {120, 120, 120}));
   c.series.push_back(viz::reference_line("note: force measurement 21.70 deg", kNoteForce, 0, t_max, {200, 80, 80}));
   c.series.push_back(viz::reference_line("note: free oscillation 18.75 deg", kNoteFree, 0, t_max, {80, 80, 200}));
@@ -247,7 +248,7 @@ json report_run(const fs::path& dir, const json& s) {
     const double trim = s.contains("alpha_trim_deg") && s["alpha_trim_deg"].is_number() ? s["alpha_trim_deg"].get<double>() : NAN;
     r.picture("alpha_history.png", "Angle of attack against time, with the note's figures (cf. Fig. 4)",
               [&](const std::string& png) {
-                alpha_chart({{fs::path(s.value("case", "run")).stem().string(), dir / "history_motion.csv"}}, trim, png);
+                alpha_chart({{fs::path(s.value("case", "run")).stem().string(), dir / "history_motion.csv"}}, trim, "computed trim", png);
               });
     r.picture("cm_history.png", "Pitching-moment coefficient against time", [&](const std::string& png) {
       auto cols = read_csv(dir / "history_motion.csv");
@@ -291,7 +292,7 @@ json report_study(const fs::path& dir, const json& st) {
   const double mean = st.contains("trim_mean_deg") ? st["trim_mean_deg"].get<double>() : NAN;
   if (!histories.empty())
     r.picture("alpha_histories.png", "Angle-of-attack histories of the study's runs, with the note's figures (cf. Fig. 4)",
-              [&](const std::string& png) { alpha_chart(histories, mean, png); });
+              [&](const std::string& png) { alpha_chart(histories, mean, "mean of the runs' trims", png); });
   if (kind == "initial_angle")
     r.picture("trim_vs_initial_angle.png", "Trim angle against the initial angle", [&](const std::string& png) {
       viz::Series s{"trim angle", {}, {}, viz::palette(0), false, true};
