@@ -101,6 +101,7 @@ std::string file_hash(const fs::path& p) {
 class Report {
  public:
   explicit Report(fs::path dir) : dir_(std::move(dir)) {}
+  const fs::path& dir() const { return dir_; }
   void heading(const std::string& h) { body_ << "<h2>" << html(h) << "</h2>\n"; }
   void paragraph(const std::string& p) { body_ << "<p>" << html(p) << "</p>\n"; }
   void table(const std::vector<std::string>& head, const std::vector<std::vector<std::string>>& rows,
@@ -423,7 +424,7 @@ std::vector<std::string> sub_reports(const fs::path& dir) {
   return subs;
 }
 
-void verify_pictures(Report& r, const fs::path& dir, const std::map<std::string, json>& results) {
+void verify_pictures(Report& r, const std::vector<std::string>& subs, const std::map<std::string, json>& results) {
   auto has = [&](const char* k) { return results.count(k) > 0; };
   if (has("mms"))
     r.picture("mms_order.png", "Manufactured solution: L2 density error against mesh size (log-log), observed orders in the legend",
@@ -524,9 +525,9 @@ void verify_pictures(Report& r, const fs::path& dir, const std::map<std::string,
               });
   // The studies' own reports hold their pictures; the main ones are shown here too (a sweep's Cm
   // against alpha is in the chart above).
-  for (const auto& sub : sub_reports(dir))
+  for (const auto& sub : subs)
     for (const char* png : {"alpha_histories.png", "trim_vs_initial_angle.png", "trim_vs_mesh.png"})
-      if (fs::exists(dir / sub / png)) r.figure(sub + "/" + png, sub + ": " + png);
+      if (fs::exists(r.dir() / sub / png)) r.figure(sub + "/" + png, sub + ": " + png);
 }
 
 // A verification folder: the last line of each *.log is a program's JSON result.
@@ -587,12 +588,13 @@ json report_verify(const fs::path& dir) {
     for (const auto& s : profile["steps"]) t.push_back({value_text(at(s, "name")), value_text(at(s, "seconds")), value_text(at(s, "exit"))});
     r.table({"step", "seconds", "exit status"}, t, {});
   }
-  if (const auto subs = sub_reports(dir); !subs.empty()) {
+  const std::vector<std::string> subs = sub_reports(dir);
+  if (!subs.empty()) {
     r.heading("Reports of the studies and sweeps");
     for (const auto& s : subs) r.link(s + "/index.html", s);
   }
   r.heading("Pictures");
-  verify_pictures(r, dir, results);
+  verify_pictures(r, subs, results);
   std::ofstream(dir / "summary.json") << json{{"checks", checks}, {"checks_failed", failed}, {"benchmarks", benchmarks}}.dump(2) << "\n";
   json out = r.write("freetrim verification", provenance(dir, json()));
   out["checks"] = checks.size();

@@ -41,9 +41,10 @@ def main(folder, other=None):
         print(f"{c['name']:20s} {'passed' if c['passed'] else 'FAILED':7s} {c.get('threshold', '-')}: {json.dumps(c.get('measured'))}")
     for b in summary.get("benchmarks", []):
         print(f"{b['name']:20s} {'timing':7s} {b['ns_per_cell_stage_1t']} / {b['ns_per_cell_stage_2t']} ns per cell per stage (1 / 2 threads), {b['bytes_per_cell']} B/cell")
-    profile = pathlib.Path(folder) / "profile.json"
-    if profile.exists():
-        print(f"profile {json.loads(profile.read_text())['profile']}: {json.loads(profile.read_text())['total_seconds']} s in all")
+    profile_path = pathlib.Path(folder) / "profile.json"
+    if profile_path.exists():
+        profile = json.loads(profile_path.read_text())
+        print(f"profile {profile['profile']}: {profile['total_seconds']} s in all")
     failed = summary.get("checks_failed", 1)
     print(f"{len(summary['checks']) - failed} of {len(summary['checks'])} checks passed; report: {pathlib.Path(folder) / 'index.html'}")
     status = 1 if failed else 0
