@@ -50,10 +50,10 @@ TEST(Residual, UniformStateHasZeroResidual) {
 
 TEST(Residual, FreeStreamStaysUniformOverManySteps) {
   const mesh::TetMesh m = perturbed_box();
-  for (double alpha : {0.0, 23.0, -140.0}) {
+  for (double alpha : {0.0, 23.0, -140.0, 60.0}) {
     flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, alpha);
     cfg.order = alpha == 0.0 ? 1 : 2;
-    cfg.limiter = alpha != 23.0;
+    cfg.limiter = alpha == 23.0 ? flow::Limiter::None : alpha == 60.0 ? flow::Limiter::Venkatakrishnan : flow::Limiter::Minmod;
     flow::Residual res(m, cfg);
     const flow::State ref = res.config().free_stream.state();
     std::vector<flow::State> q(size_t(m.n_cells()), ref);
@@ -106,7 +106,7 @@ TEST(Residual, SecondOrderOfAUniformStateIsTheFirstOrderResidual) {
   const mesh::TetMesh m = perturbed_box();
   flow::FlowConfig c1 = far_field_everywhere(flow::FluxScheme::StegerWarming, 5.0), c2 = c1;
   c2.order = 2;
-  c2.limiter = false;
+  c2.limiter = flow::Limiter::None;
   flow::Residual r1(m, c1), r2(m, c2);
   std::vector<flow::State> q(size_t(m.n_cells()), c1.free_stream.state()), a(q.size()), b(q.size());
   r1.evaluate(q, {}, a);
@@ -147,4 +147,28 @@ TEST(Residual, ReconstructionFadesWhereTheInternalEnergyVanishes) {
     else
       EXPECT_LT(diff, 1e-12);  // round-off of the primitive round trip
   }
+}
+
+TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {
+  const double d = 0.3;  // the unlimited increment
+  // eps = 0: a linear field on a regular mesh (neighbour difference 2 d) is not limited, d against d
+  // gives 3/4, a neighbour on the other side gives 0, and the face value stays within the neighbour.
+  EXPECT_DOUBLE_EQ(flow::venkatakrishnan(d, 2 * d, 0.0), d);
+  EXPECT_DOUBLE_EQ(flow::venkatakrishnan(d, d, 0.0), 0.75 * d);
+  EXPECT_DOUBLE_EQ(flow::venkatakrishnan(d, -d, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(flow::venkatakrishnan(-d, -2 * d, 0.0), -d);
+  for (double x : {0.01, 0.1, 0.3, 0.6, 3.0, 30.0}) EXPECT_LE(flow::venkatakrishnan(d, x, 0.0), x);
+  // Differences small against eps are not limited (smooth extrema are not clipped).
+  EXPECT_NEAR(flow::venkatakrishnan(d, -d, 1e4 * d * d), d, 1e-3 * d);
+  // One-sided slopes in the neighbour difference where minmod switches (x = d): minmod's jump
+  // from 0 to 1 (the negative control), Venkatakrishnan's agree.
+  const double h = 1e-6;
+  auto slopes = [&](auto f) {
+    return std::pair{(f(d) - f(d - h)) / h, (f(d + h) - f(d)) / h};
+  };
+  const auto mm = slopes([&](double x) { return flow::minmod(d, x); });
+  const auto vk = slopes([&](double x) { return flow::venkatakrishnan(d, x, 1e-4); });
+  EXPECT_NEAR(mm.first, 1.0, 1e-6);
+  EXPECT_NEAR(mm.second, 0.0, 1e-6);
+  EXPECT_NEAR(vk.first, vk.second, 1e-4);
 }

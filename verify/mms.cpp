@@ -35,7 +35,7 @@ LevelResult solve_level(int n, int order, bool limiter, long max_iterations) {
   flow::FlowConfig cfg;
   cfg.gas = ms.gas;
   cfg.order = order;
-  cfg.limiter = limiter;
+  cfg.limiter = limiter ? flow::Limiter::Minmod : flow::Limiter::None;
   cfg.boundary = {flow::BoundaryKind::Exact, flow::BoundaryKind::Exact, flow::BoundaryKind::Exact};
   cfg.exact = [&ms](const flow::Vec3& x) { return ms.state(x); };
   cfg.source = [&ms](const flow::Vec3& x) { return ms.source(x); };

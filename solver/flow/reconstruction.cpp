@@ -5,6 +5,13 @@
 
 namespace ft::flow {
 
+Limiter limiter_from_name(const std::string& name) {
+  if (name == "none") return Limiter::None;
+  if (name == "minmod") return Limiter::Minmod;
+  if (name == "venkatakrishnan") return Limiter::Venkatakrishnan;
+  throw std::invalid_argument("unknown limiter '" + name + "'");
+}
+
 NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights)
     : mesh_(m), weight_(m.node_cells.size()), wall_tag_(wall_tag) {
   auto inverse_distance = [&](mesh::Index k0, mesh::Index k1, mesh::Index n) {

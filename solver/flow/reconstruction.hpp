@@ -17,8 +17,22 @@
 // which is grad W . (x_face - x_cell) for W linear in the tet. The limiter (eqs. 10-12) is
 //   W_L = W_i + Psi(Delta, W_j - W_i),  Psi(x, y) = (sign x + sign y) / 2 min(|x|, |y|)  (minmod),
 // W_j the neighbour across the face (at boundary faces: the mean of the face's nodal values).
+// Or the smooth limiter of Venkatakrishnan (AIAA 93-0880, 1993; J. Comput. Phys. 118, 120-130,
+// 1995) in the same face-based form: Delta_- = Delta, Delta_+ = W_j - W_i where it has the sign
+// of Delta and 0 otherwise (the neighbour is the face's bound, as max/min of the neighbours is
+// in the original), and
+//   W_L = W_i + phi Delta,  phi = (D+^2 + 2 D+ D- + eps^2) / (D+^2 + 2 D-^2 + D+ D- + eps^2),
+//   eps^2 = (K h)^3 s^2 with h^3 the cell's volume and s the variable's free-stream scale
+// (rho_inf, |u_inf| for the velocity components, p_inf). phi is a smooth function of the
+// differences: 1 where D+ = 2 D- (a linear field on a regular mesh), 3/4 where D+ = D-, and
+// towards 1 where the differences are small against eps (smooth extrema are not clipped). The
+// minmod switch is not differentiable; its kinks make the steady iterations wander and the
+// time-accurate flow at a fixed angle oscillate about its steady state (a limit cycle of
+// about +-1e-4 in Cm on the coarse capsule), which no smooth limiter does.
 // Primitive variables are reconstructed, and a face whose reconstructed density or pressure is
 // not positive falls back to first order (counted).
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gas.hpp"
@@ -39,6 +53,16 @@ inline State to_conserved(const Gas& gas, const PrimitiveArray& w) {
 inline double minmod(double x, double y) {
   return 0.5 * ((x > 0) - (x < 0) + (y > 0) - (y < 0)) * std::min(std::abs(x), std::abs(y));
 }
+// Limited increment of Venkatakrishnan's limiter (above): delta the unlimited increment, diff the
+// difference to the neighbour, eps2 = (K h)^3 s^2.
+inline double venkatakrishnan(double delta, double diff, double eps2) {
+  if (delta == 0.0) return 0.0;
+  const double dp = diff * delta > 0.0 ? diff : 0.0, dm = delta;
+  return (dp * dp + 2.0 * dp * dm + eps2) / (dp * dp + 2.0 * dm * dm + dp * dm + eps2) * dm;
+}
+
+enum class Limiter { None, Minmod, Venkatakrishnan };
+Limiter limiter_from_name(const std::string& name);  // "none" | "minmod" | "venkatakrishnan"
 
 class NodalAverage {
  public:

@@ -31,6 +31,11 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
       (mesh.face_owner[f] == c ? owner_local_ : neighbour_local_)[f] = int8_t(k);
     }
   set_order(config_.order);
+  {
+    const double k3 = config_.limiter_k * config_.limiter_k * config_.limiter_k;
+    const double rho = q_inf_[0], u = config_.free_stream.speed(), p = config_.free_stream.pressure();
+    eps_scale2_ = {k3 * rho * rho, k3 * u * u, k3 * u * u, k3 * u * u, k3 * p * p};
+  }
   // Nodes on exact-solution boundaries take the exact value (consistent with the condition).
   std::vector<char> exact(size_t(mesh.n_nodes()), 0);
   for (mesh::Index f = mesh.n_interior_faces; f < mesh.n_faces(); ++f)
@@ -104,12 +109,14 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
     const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
-    if (!config_.limiter) {
+    if (config_.limiter == Limiter::None) {
       out[v] = wc[v] + fade * delta;
     } else if (freeze_state_ == Freeze::Frozen) {
       out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta;
     } else {
-      const double limited = minmod(delta, w_other[v] - wc[v]);  // eqs. (10)-(12)
+      const double limited = config_.limiter == Limiter::Minmod
+                                 ? minmod(delta, w_other[v] - wc[v])  // eqs. (10)-(12)
+                                 : venkatakrishnan(delta, w_other[v] - wc[v], eps_scale2_[v] * mesh_.volume[c]);
       out[v] = wc[v] + fade * limited;
       if (freeze_state_ == Freeze::Recording)
         phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;

@@ -48,7 +48,8 @@ struct FlowConfig {
   std::array<BoundaryKind, 3> boundary{BoundaryKind::FarField, BoundaryKind::SlipWall,
                                        BoundaryKind::FarField};
   int order = 1;         // 1: cell values on faces; 2: reconstruction of eqs. (8)-(9)
-  bool limiter = true;   // eqs. (10)-(12) (minmod)
+  Limiter limiter = Limiter::Minmod;  // eqs. (10)-(12), or Venkatakrishnan's (reconstruction.hpp)
+  double limiter_k = 5.0;             // Venkatakrishnan's K: eps^2 = (K h)^3 s^2
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
   // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
@@ -127,6 +128,7 @@ class Residual {
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;
   std::vector<PrimitiveArray> cell_w_, node_w_;
+  std::array<double, 5> eps_scale2_{};  // Venkatakrishnan: K^3 s_v^2 (times the volume: eps^2)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there

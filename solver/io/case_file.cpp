@@ -179,6 +179,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.flux = f["flux"];
   c.flow.order = f["order"];
   c.flow.limiter = f["limiter"];
+  c.flow.limiter_k = f["limiter_k"];
   c.flow.cfl = f["cfl"];
   const J& st = r["steady"];
   c.steady.max_iterations = st["max_iterations"];

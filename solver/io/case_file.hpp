@@ -38,6 +38,7 @@ struct Case {
   struct Flow {
     double mach, gamma, alpha_deg;
     std::string reference_velocity, flux, limiter;
+    double limiter_k;
     int order;
     double cfl;
   } flow;

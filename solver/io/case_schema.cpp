@@ -132,7 +132,11 @@ std::vector<SchemaKey> build() {
       choice("flow.flux", "van_leer", {"van_leer", "steger_warming"},
              "Flux-vector splitting (note eq. 7)"),
       integer("flow.order", 2, 1, 2, "Spatial order: 1 or 2 (reconstruction of eq. 8-9)"),
-      choice("flow.limiter", "minmod", {"minmod", "none"}, "Limiter of eq. 10-12"),
+      choice("flow.limiter", "minmod", {"minmod", "venkatakrishnan", "none"},
+             "Limiter: the note's minmod (eq. 10-12), or Venkatakrishnan's smooth one (a flow at a "
+             "fixed angle then settles; minmod's switching keeps it oscillating)"),
+      num("flow.limiter_k", 5.0, 0, 1e3,
+          "Venkatakrishnan's K: differences below about (K h)^1.5 times the free-stream value are not limited"),
       num("flow.cfl", 0.8, 0, 10, "CFL number", kExclusive),
 
       integer("steady.max_iterations", 20000, 1, 100000000, "Most iterations of a steady run"),

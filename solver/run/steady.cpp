@@ -16,7 +16,8 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.scheme = flow::flux_scheme_from_name(c.flow.flux);
   cfg.free_stream = {c.flow.mach, c.flow.alpha_deg, c.flow.reference_velocity, cfg.gas};
   cfg.order = c.flow.order;
-  cfg.limiter = c.flow.limiter == "minmod";
+  cfg.limiter = flow::limiter_from_name(c.flow.limiter);
+  cfg.limiter_k = c.flow.limiter_k;
   return cfg;
 }
 

@@ -32,7 +32,7 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
     for (int v = 0; v < 5; ++v)
       term_.rest[k][v] = bdf2 ? -2.0 * vn[k] * q[k][v] + 0.5 * vp[k] * q_prev_[k][v] : -vn[k] * q[k][v];
   q_prev_ = q;
-  if (options_.freeze_limiter && residual_.config().order == 2 && residual_.config().limiter) {
+  if (options_.freeze_limiter && residual_.config().order == 2 && residual_.config().limiter != flow::Limiter::None) {
     residual_.unfreeze_limiter();
     residual_.freeze_limiter();  // records at the first residual of the step, then frozen
   }
