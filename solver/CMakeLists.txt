@@ -14,6 +14,7 @@ add_library(ft_core
   flow/loads.cpp
   time/runge_kutta.cpp
   time/dual_time.cpp
+  time/lu_sgs.cpp
   motion/spring_analogy.cpp
   motion/ale_geometry.cpp
   run/steady.cpp

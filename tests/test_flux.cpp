@@ -109,3 +109,16 @@ TEST(Flux, AleFormIsTheFixedFormInTheFacesFrame) {
   EXPECT_NEAR(van_leer_plus(kGas, q1, n, a_t)[0], van_leer_plus(kGas, q0, n, 0)[0], 1e-14);
   EXPECT_NEAR(steger_warming_plus(kGas, q1, n, a_t)[0], steger_warming_plus(kGas, q0, n, 0)[0], 1e-14);
 }
+
+TEST(Flux, JacobianTimesChangeIsTheFluxDerivative) {
+  const Gas gas;
+  const State q = gas.conserved({1.3, Vec3(0.7, -0.2, 0.4), 0.9});
+  const Vec3 n = Vec3(0.3, -0.5, 0.8).normalized();
+  const State dq{0.11, -0.07, 0.05, 0.13, 0.21};
+  const double a_t = 0.17, h = 1e-6;
+  State qp = q, qm = q;
+  for (int k = 0; k < 5; ++k) qp[k] += h * dq[k], qm[k] -= h * dq[k];
+  const State fp = ale_flux(gas, qp, n, a_t), fm = ale_flux(gas, qm, n, a_t);
+  const State jd = ale_flux_jacobian_times(gas, q, n, a_t, dq);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(jd[k], (fp[k] - fm[k]) / (2 * h), 1e-8) << "component " << k;
+}

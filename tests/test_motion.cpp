@@ -109,12 +109,12 @@ TEST(Motion, FreeStreamStaysUniformOnADeformingMeshOnlyWithTheGcl) {
 
 namespace {
 // The same with dual time stepping (BDF2): 30 steps of 0.1, 3 pseudo-time iterations each.
-double freestream_deviation_dual(bool gcl) {
+double freestream_deviation_dual(bool gcl, timestep::InnerSolver solver = timestep::InnerSolver::RungeKutta) {
   mesh::TetMesh m = box(5, 0.3);
   const flow::FlowConfig cfg = uniform_stream();
   flow::Residual residual(m, cfg);
   motion::AleGeometry ale(m, gcl);
-  timestep::DualTime dual(residual, ale, {0.1, 0.8, 3, 16.0});
+  timestep::DualTime dual(residual, ale, {0.1, solver == timestep::InnerSolver::LuSgs ? 100.0 : 0.8, 3, 16.0, true, solver});
   const std::vector<Vec3> x0 = m.x;
   const flow::State qinf = cfg.free_stream.state();
   std::vector<flow::State> q(size_t(m.n_cells()), qinf);
@@ -136,6 +136,36 @@ double freestream_deviation_dual(bool gcl) {
 TEST(Motion, DualTimeKeepsTheFreeStreamOnADeformingMeshOnlyWithTheGcl) {
   EXPECT_LT(freestream_deviation_dual(true), 1e-13);
   EXPECT_GT(freestream_deviation_dual(false), 1e-6);  // negative control
+  EXPECT_LT(freestream_deviation_dual(true, timestep::InnerSolver::LuSgs), 1e-13);
+  EXPECT_GT(freestream_deviation_dual(false, timestep::InnerSolver::LuSgs), 1e-6);
+}
+
+// A smooth density disturbance convected by the Mach 4 stream on a deforming box: one dual-time
+// step of 0.1 with 10 pseudo-time iterations. LU-SGS at CFL 100 brings the unsteady residual down
+// more than 2.5 orders (3.1), two orders further than the four-stage scheme at CFL 0.8 (0.6).
+TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
+  auto drop = [](timestep::InnerSolver solver, double cfl) {
+    mesh::TetMesh m = box(6, 0.3);
+    flow::FlowConfig cfg = uniform_stream();
+    cfg.limiter = flow::Limiter::Venkatakrishnan;
+    flow::Residual residual(m, cfg);
+    motion::AleGeometry ale(m);
+    timestep::DualTime dual(residual, ale, {0.1, cfl, 10, 16.0, false, solver});
+    std::vector<flow::State> q(size_t(m.n_cells()));
+    for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+      flow::Primitive w = cfg.free_stream.primitive();
+      const Vec3& x = m.cell_centroid[c];
+      w.rho *= 1.0 + 0.2 * std::sin(M_PI * x.x()) * std::sin(M_PI * x.y()) * std::sin(M_PI * x.z());
+      q[c] = cfg.gas.conserved(w);
+    }
+    std::vector<Vec3> x(m.x.size());
+    for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(m.x[i], 0.5);
+    EXPECT_EQ(dual.step(q, x, 0), 10);
+    return std::log10(dual.first_residual() / dual.last_residual());
+  };
+  const double lu = drop(timestep::InnerSolver::LuSgs, 100.0), rk = drop(timestep::InnerSolver::RungeKutta, 0.8);
+  EXPECT_GT(lu, 2.5) << "LU-SGS " << lu << " orders, RK4 " << rk;
+  EXPECT_GT(lu, rk + 2.0) << "LU-SGS " << lu << " orders, RK4 " << rk;
 }
 
 // The BDF2 face speeds sum to the BDF2 volume derivative: sum_f a_t |S_f| over a cell equals

@@ -4,9 +4,10 @@
 //   the force-measuring method: steady Cm at the free run's trim rounded to the degree and one
 //     degree either side of it, the zero of Cm by linear interpolation between the bracketing pair.
 // Required: free (springs) within 0.1 deg of the static trim, and within 0.05 deg of the rigid
-// mode. The free runs are the note case 3's (cases/note_case3.json) but with |Cm| <= 1e-5 instead
-// of 2e-5, so that the criterion's own tolerance (|Cm| / |dCm/dalpha|, about 0.005 deg) is small
-// against the differences compared. (The five note cases' agreement is the five-case study's spread.)
+// mode. The free runs are the note case 3's (cases/note_case3.json: Venkatakrishnan's limiter,
+// LU-SGS pseudo-time iterations) but with dt 0.1 and |Cm| <= 1e-5 instead of 5e-5, so that the
+// criterion's own tolerance (|Cm| / |dCm/dalpha|, about 0.005 deg) is small against the
+// differences compared. (The five note cases' agreement is the five-case study's spread.)
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -24,8 +25,10 @@ nlohmann::ordered_json consistency(const Options& opt) {
   const double tol_static = 0.1, tol_rigid = 0.05;
   auto make_case = [&](const std::string& motion) {
     return io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
-        "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0},
+        "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "limiter": "venkatakrishnan"},
+        "steady": {"max_iterations": 4000},
         "dynamics": {"mode": "free", "damping": 0.03, "inertia": 0.1, "time_step": 0.1, "inner_iterations": 30,
+                     "inner_solver": "lu_sgs", "inner_cfl": 3, "inner_limiter": "live",
                      "trim_window": 10, "trim_rate_tol": 1e-4, "trim_cm_tol": 1e-5, "mesh_motion": ")" + motion + R"(", "checkpoint_every": 0,
                      "fields_every": 0, "max_steps": 4000}})",
                           "consistency (" + level + " capsule, " + motion + ")");

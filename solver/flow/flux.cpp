@@ -11,6 +11,21 @@ State ale_flux(const Gas& gas, const State& q, const Vec3& n, double a_t) {
           ub * (q[4] + w.p) + w.p * a_t};
 }
 
+State ale_flux_jacobian_times(const Gas& gas, const State& q, const Vec3& n, double a_t, const State& dq) {
+  const Primitive w = gas.primitive(q);
+  const double un = w.u.dot(n), ub = un - a_t;
+  const Vec3 dm(dq[1], dq[2], dq[3]);
+  const double dub = (dm.dot(n) - un * dq[0]) / w.rho;
+  const double dp = (gas.gamma - 1.0) * (dq[4] - w.u.dot(dm) + 0.5 * w.u.squaredNorm() * dq[0]);
+  State out;
+  for (int k = 0; k < 5; ++k) out[k] = dub * q[k] + ub * dq[k];
+  out[1] += dp * n.x();
+  out[2] += dp * n.y();
+  out[3] += dp * n.z();
+  out[4] += dp * un + w.p * dub;
+  return out;
+}
+
 namespace {
 
 // van Leer's split flux towards the side `sgn` (+1: F+, -1: F-).

@@ -12,6 +12,10 @@ namespace ft::flow {
 
 // The full (unsplit) ALE flux.
 State ale_flux(const Gas& gas, const State& q, const Vec3& n, double a_t);
+// Its Jacobian times dq, A(q) dq (the flux's directional derivative): with F = Ubar Q + p (0, n, u.n),
+// dF = dUbar Q + Ubar dQ + dp (0, n, u.n) + p (0, 0, dUbar), dUbar = (dm . n - (u.n) drho) / rho,
+// dp = (gamma - 1) (dE - u . dm + |u|^2 drho / 2). Linear in dq: no division by an updated density.
+State ale_flux_jacobian_times(const Gas& gas, const State& q, const Vec3& n, double a_t, const State& dq);
 
 // van Leer (1982): mass flux f+- = +-rho c (M +- 1)^2 / 4 with M = Ubar / c; momentum
 // f+- u + p+- n with p+- = p (M +- 1)^2 (2 -+ M) / 4; energy

@@ -199,6 +199,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.inner_cfl = d["inner_cfl"];
   c.dynamics.inner_orders = d["inner_orders"];
   c.dynamics.inner_limiter = d["inner_limiter"];
+  c.dynamics.inner_solver = d["inner_solver"];
   c.dynamics.trim_window = d["trim_window"];
   c.dynamics.trim_rate_tol = d["trim_rate_tol"];
   c.dynamics.trim_cm_tol = d["trim_cm_tol"];

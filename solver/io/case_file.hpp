@@ -57,9 +57,10 @@ struct Case {
     std::string time_integration;
     double time_step;
     int inner_iterations;
-    double inner_cfl;  // CFL number of the pseudo-time iterations (0: flow.cfl)
+    double inner_cfl;  // CFL number of the pseudo-time iterations (0: the solver's default)
     double inner_orders;
     std::string inner_limiter;
+    std::string inner_solver;  // "lu_sgs" or "rk4"
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
     std::string mesh_motion, spring_model;

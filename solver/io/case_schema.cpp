@@ -161,7 +161,12 @@ std::vector<SchemaKey> build() {
              "explicit four-stage Runge-Kutta with a global CFL step"),
       num("dynamics.time_step", 0.05, 0, 1e3, "dual_time: physical time step [D / U_ref]", kExclusive),
       integer("dynamics.inner_iterations", 40, 1, 100000, "dual_time: pseudo-time iterations per step at most"),
-      num("dynamics.inner_cfl", 0.0, 0, 10, "dual_time: CFL number of the pseudo-time iterations (local steps; 0: flow.cfl)"),
+      choice("dynamics.inner_solver", "rk4", {"lu_sgs", "rk4"},
+             "dual_time: pseudo-time iterations by matrix-free LU-SGS (implicit, large pseudo-time steps) "
+             "or by the four-stage scheme with local steps"),
+      num("dynamics.inner_cfl", 0.0, 0, 1e6,
+          "dual_time: CFL number of the pseudo-time iterations (local steps; 0: flow.cfl for rk4, "
+          "10 for lu_sgs)"),
       num("dynamics.inner_orders", 2.0, 0, 16,
           "dual_time: a step's iterations stop when the unsteady residual has fallen this many orders"),
       choice("dynamics.inner_limiter", "frozen", {"frozen", "live", "steady"},

@@ -183,8 +183,16 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     // the body's angle at t^(n+1) predicted with the moments of levels n and n-1
     // (dynamics::pitch_step).
     const double dt_phys = c.dynamics.time_step;
-    timestep::DualTime dual(residual, ale, {dt_phys, c.dynamics.inner_cfl > 0 ? c.dynamics.inner_cfl : c.flow.cfl, c.dynamics.inner_iterations, c.dynamics.inner_orders,
-                                            c.dynamics.inner_limiter == "frozen"});
+    timestep::DualTimeOptions dual_options;
+    dual_options.dt = dt_phys;
+    dual_options.solver = timestep::inner_solver_from_name(c.dynamics.inner_solver);
+    dual_options.cfl = c.dynamics.inner_cfl > 0                               ? c.dynamics.inner_cfl
+                       : dual_options.solver == timestep::InnerSolver::LuSgs ? 10.0
+                                                                             : c.flow.cfl;
+    dual_options.inner_max = c.dynamics.inner_iterations;
+    dual_options.inner_orders = c.dynamics.inner_orders;
+    dual_options.freeze_limiter = c.dynamics.inner_limiter == "frozen";
+    timestep::DualTime dual(residual, ale, dual_options);
     std::vector<mesh::Vec3> x_next;
     double cm_prev = l.cm;  // the body was at rest before the release
     auto save = [&](io::CheckpointWriter& wr) {

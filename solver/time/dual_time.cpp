@@ -5,9 +5,22 @@
 
 namespace ft::timestep {
 
+InnerSolver inner_solver_from_name(const std::string& name) {
+  if (name == "lu_sgs") return InnerSolver::LuSgs;
+  if (name == "rk4") return InnerSolver::RungeKutta;
+  throw std::invalid_argument("unknown pseudo-time solver '" + name + "'");
+}
+
 DualTime::DualTime(flow::Residual& residual, motion::AleGeometry& ale, DualTimeOptions options)
     : residual_(residual), ale_(ale), options_(options), rk_(residual),
-      lambda_(size_t(residual.mesh().n_cells())), dtau_(size_t(residual.mesh().n_cells())) {
+      lambda_(size_t(residual.mesh().n_cells())), dtau_(size_t(residual.mesh().n_cells())), lu_sgs_(residual) {
+  vacuum_fix_ = [this](const flow::State& before, flow::State& after) {
+    return rk_.near_vacuum(before) && rk_.fix_vacuum(after);
+  };
+  if (options_.solver == InnerSolver::LuSgs) {
+    r_.resize(size_t(residual.mesh().n_cells()));
+    dq_.resize(size_t(residual.mesh().n_cells()));
+  }
   term_.dt = options_.dt;
   term_.volume = &ale_.volume_stage();
   term_.face_speed = &ale_.face_speed();
@@ -40,15 +53,39 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
   int it = 0;
   converged_ = false;
   while (it < options_.inner_max) {
-    time_steps(residual_, q, options_.cfl, true, lambda_, dtau_, &ale_.face_speed());
-    rk_.step(q, dtau_, step_index, true);
-    last_ = rk_.unsteady_residual();  // at the iteration's start
+    if (options_.solver == InnerSolver::LuSgs) {
+      last_ = unsteady_residual(q);
+    } else {
+      time_steps(residual_, q, options_.cfl, true, lambda_, dtau_, &ale_.face_speed());
+      rk_.step(q, dtau_, step_index, true);
+      last_ = rk_.unsteady_residual();  // at the iteration's start
+    }
     if (it++ == 0)
       first_ = last_;
     else if ((converged_ = last_ <= drop * first_))
       break;
+    if (options_.solver == InnerSolver::LuSgs) {
+      lu_sgs_.solve(q, r_, ale_.face_speed(), *term_.volume, term_.a0 / term_.dt, options_.cfl, dq_);
+      cut_updates_ += lu_sgs_.apply(q, dq_, step_index, vacuum_fix_, vacuum_fixes_);
+      if (!lu_sgs_.troubled_cells().empty()) {  // held at first order from now on, as RungeKutta4's fallback does
+        residual_.set_fallback_cells(lu_sgs_.troubled_cells(), q);
+        residual_.end_fallback_step();
+      }
+    }
   }
   return it;
+}
+
+double DualTime::unsteady_residual(const std::vector<flow::State>& q) {
+  residual_.evaluate(q, ale_.face_speed(), r_);
+  const mesh::Index nc = residual_.mesh().n_cells();
+  const std::vector<double>& v = *term_.volume;
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c)
+    for (int k = 0; k < 5; ++k) r_[c][k] += (term_.a0 * v[c] * q[c][k] + term_.rest[c][k]) / term_.dt;
+  double sum = 0;  // serial: the same sum whatever the threads (it decides when iterations stop)
+  for (mesh::Index c = 0; c < nc; ++c) sum += (r_[c][0] / v[c]) * (r_[c][0] / v[c]);
+  return std::sqrt(sum / double(nc));
 }
 
 void DualTime::save(io::CheckpointWriter& w) const {

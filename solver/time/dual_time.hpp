@@ -1,8 +1,12 @@
 #pragma once
 // Dual time stepping (Jameson, AIAA 91-1596, 1991): BDF2 in physical time,
 //   (3 V^(n+1) Q^(n+1) - 4 V^n Q^n + V^(n-1) Q^(n-1)) / (2 dt) + R(Q^(n+1)) = 0,
-// each step's implicit system solved by pseudo-time iterations of the four-stage scheme with
-// local pseudo-time steps (RungeKutta4 with a PhysicalTimeTerm). The mesh moves once per step,
+// each step's implicit system solved by pseudo-time iterations: the four-stage scheme with local
+// pseudo-time steps (RungeKutta4 with a PhysicalTimeTerm), or matrix-free LU-SGS (time/lu_sgs.hpp)
+// with pseudo-time steps several times larger. On the coarse capsule (note case 3, dt 0.2) 40
+// four-stage iterations leave the flow lagging the motion (Cm off by up to 6e-4, and an
+// oscillation about trim that grows), 30 LU-SGS iterations at CFL 3 follow the note's explicit
+// scheme to about 0.1 deg. The mesh moves once per step,
 // to x^(n+1); AleGeometry::to_level gives the face speeds and volumes that keep the discrete GCL
 // of BDF2 exact, so a uniform flow is an exact solution of every step's system. The first step
 // (no level n-1) is backward Euler.
@@ -15,9 +19,13 @@
 
 #include "flow/residual.hpp"
 #include "motion/ale_geometry.hpp"
+#include "time/lu_sgs.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::timestep {
+
+enum class InnerSolver { LuSgs, RungeKutta };
+InnerSolver inner_solver_from_name(const std::string& name);  // "lu_sgs" | "rk4"
 
 struct DualTimeOptions {
   double dt = 0.05;       // physical step
@@ -27,6 +35,7 @@ struct DualTimeOptions {
   // Freeze the limiter for each step's iterations at its values of the step's first residual
   // (Residual::freeze_limiter): the minmod switches otherwise chatter and stall the iterations.
   bool freeze_limiter = true;
+  InnerSolver solver = InnerSolver::RungeKutta;
 };
 
 class DualTime {
@@ -38,6 +47,10 @@ class DualTime {
   // Unsteady residual (RungeKutta4::unsteady_residual) of the step's first and last iteration.
   double first_residual() const { return first_; }
   double last_residual() const { return last_; }
+  // Cells whose LU-SGS update was cut to keep them physical, over all steps.
+  long cut_updates() const { return cut_updates_; }
+  // LU-SGS: cells given the vacuum fix (RungeKutta4::fix_vacuum), over all steps.
+  long vacuum_fixes() const { return vacuum_fixes_; }
   // Whether the last step's iterations reached the drop of inner_orders.
   bool converged() const { return converged_; }
   // Seconds spent moving the mesh's geometry (AleGeometry::to_level: geometry, swept volumes,
@@ -55,6 +68,11 @@ class DualTime {
   PhysicalTimeTerm term_;
   std::vector<flow::State> q_prev_;  // Q^(n-1)
   std::vector<double> lambda_, dtau_;
+  LuSgs lu_sgs_;
+  std::vector<flow::State> r_, dq_;  // LU-SGS: R*, the update
+  long cut_updates_ = 0, vacuum_fixes_ = 0;
+  LuSgs::VacuumFix vacuum_fix_;
+  double unsteady_residual(const std::vector<flow::State>& q);  // LU-SGS: R* into r_, its norm
   double first_ = 0, last_ = 0, geometry_seconds_ = 0;
   bool converged_ = false;
 };

@@ -94,6 +94,10 @@ class RungeKutta4 {
   void load(io::CheckpointReader& r);
   // Cells the last step set to the vacuum state.
   long vacuum_cells() const { return vacuum_cells_; }
+  // The vacuum fix (see above): true if q was a vacuum cell (and is now fixed).
+  bool fix_vacuum(flow::State& q) const;
+  // Density or pressure below kVacuumDensity times the free stream's.
+  bool near_vacuum(const flow::State& q) const;
 
  private:
   // Cells of q outside the admissible set.
@@ -112,10 +116,6 @@ class RungeKutta4 {
   std::vector<mesh::Vec3> x_stage_;
   std::vector<flow::State> q0_, q_in_, r_, r0_;
   std::vector<double> dt_;
-  // The vacuum fix (see above): true if q was a vacuum cell (and is now fixed).
-  bool fix_vacuum(flow::State& q) const;
-  // Density or pressure below kVacuumDensity times the free stream's.
-  bool near_vacuum(const flow::State& q) const;
   double vacuum_rho_, vacuum_p_, rho_floor_, p_floor_, speed_max_;
   std::vector<int32_t> fallback_steps_;
   std::vector<char> fell_back_;  // in this step

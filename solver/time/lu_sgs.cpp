@@ -1,0 +1,142 @@
+#include "lu_sgs.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "flow/flux.hpp"
+#include "time/runge_kutta.hpp"
+
+namespace ft::timestep {
+
+namespace {
+constexpr double kMaxChange = 0.2;
+constexpr double kCollapse = 0.5;  // an update asking for more than half a cell's density
+}
+
+LuSgs::LuSgs(const flow::Residual& residual)
+    : residual_(residual), face_lambda_(size_t(residual.mesh().n_faces())),
+      diagonal_(size_t(residual.mesh().n_cells())),
+      fraction_(size_t(residual.mesh().n_cells())), fixed_(size_t(residual.mesh().n_cells())),
+      relaxed_(size_t(residual.mesh().n_cells())) {}
+
+void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::State>& r_star,
+                  const std::vector<double>& face_speed, const std::vector<double>& volume, double a0_over_dt,
+                  double cfl, std::vector<flow::State>& dq) {
+  const mesh::TetMesh& m = residual_.mesh();
+  const flow::Gas& gas = residual_.config().gas;
+  const mesh::Index nf = m.n_faces(), nc = m.n_cells();
+  const bool moving = !face_speed.empty();
+  auto wave_speed = [&](const flow::State& s, const flow::Vec3& n, double a_t) {
+    const flow::Primitive w = gas.primitive(s);
+    return std::abs(w.u.dot(n) - a_t) + gas.sound_speed(w.rho, w.p);
+  };
+#pragma omp parallel for schedule(static)
+  for (mesh::Index f = 0; f < nf; ++f) {
+    const double area = m.face_area[f].norm();
+    const flow::Vec3 n = m.face_area[f] / area;
+    const double a_t = moving ? face_speed[f] : 0.0;
+    const mesh::Index nb = m.face_neighbour[f];
+    double lambda = wave_speed(q[m.face_owner[f]], n, a_t);
+    if (nb >= 0) lambda = std::max(lambda, wave_speed(q[nb], n, a_t));
+    face_lambda_[f] = lambda * area;
+  }
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c) {
+    double sum = 0;
+    for (mesh::Index f : m.cell_faces[c]) sum += face_lambda_[f];
+    diagonal_[c] = sum * (1.0 / cfl + 0.5) + a0_over_dt * volume[c];
+  }
+  // 1/2 (dF_j - lambda_f dQ_j) over the faces of cell i whose neighbour j passes `take`.
+  auto off_diagonal = [&](mesh::Index i, auto take) {
+    flow::State acc{0, 0, 0, 0, 0};
+    for (mesh::Index f : m.cell_faces[i]) {
+      const bool owner = m.face_owner[f] == i;
+      const mesh::Index j = owner ? m.face_neighbour[f] : m.face_owner[f];
+      if (j < 0 || !take(j)) continue;
+      const double sign = owner ? 1.0 : -1.0, area = m.face_area[f].norm();
+      const flow::Vec3 n = sign * m.face_area[f] / area;  // out of cell i
+      const double a_t = moving ? sign * face_speed[f] : 0.0;
+      const flow::State df = flow::ale_flux_jacobian_times(gas, q[j], n, a_t, dq[j]);
+      for (int k = 0; k < 5; ++k) acc[k] += 0.5 * (df[k] * area - face_lambda_[f] * dq[j][k]);
+    }
+    return acc;
+  };
+  for (mesh::Index i = 0; i < nc; ++i) {  // forward: the lower neighbours are done
+    const flow::State acc = off_diagonal(i, [i](mesh::Index j) { return j < i; });
+    for (int k = 0; k < 5; ++k) dq[i][k] = (-r_star[i][k] - acc[k]) / diagonal_[i];
+  }
+  for (mesh::Index i = nc - 1; i >= 0; --i) {  // backward: the upper neighbours are final
+    const flow::State acc = off_diagonal(i, [i](mesh::Index j) { return j > i; });
+    for (int k = 0; k < 5; ++k) dq[i][k] -= acc[k] / diagonal_[i];
+  }
+}
+
+long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
+                  const VacuumFix& vacuum_fix, long& vacuum_fixes) {
+  const flow::Gas& gas = residual_.config().gas;
+  const mesh::Index nc = residual_.mesh().n_cells();
+  auto admissible = [&](const flow::State& t) { return t[0] > 0.0 && gas.pressure(t) > 0.0 && std::isfinite(t[4]); };
+  mesh::Index bad = nc;
+#pragma omp parallel for reduction(min : bad) schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c) {
+    bool finite = true;
+    for (double v : dq[c]) finite = finite && std::isfinite(v);
+    if (!finite) bad = std::min(bad, c);
+  }
+  long cut = 0, fixes = 0;
+  if (bad == nc) {  // the fraction of each cell's update first, so that a failure leaves q as it was
+#pragma omp parallel for reduction(+ : cut, fixes) reduction(min : bad) schedule(static)
+    for (mesh::Index c = 0; c < nc; ++c) {
+      // At most kMaxChange of the cell's density and (linearised) pressure in one iteration.
+      const flow::Primitive w = gas.primitive(q[c]);
+      const flow::Vec3 dm(dq[c][1], dq[c][2], dq[c][3]);
+      const double dp = (gas.gamma - 1.0) * (dq[c][4] - w.u.dot(dm) + 0.5 * w.u.squaredNorm() * dq[c][0]);
+      double s = 1.0;
+      if (std::abs(dq[c][0]) > kMaxChange * w.rho) s = kMaxChange * w.rho / std::abs(dq[c][0]);
+      if (std::abs(dp) > kMaxChange * w.p) s = std::min(s, kMaxChange * w.p / std::abs(dp));
+      relaxed_[c] = dq[c][0] < -kCollapse * w.rho ? -s : s;  // negative: the density collapses
+      int halving = 0;
+      for (; halving <= 10; ++halving, s *= 0.5) {
+        flow::State t = q[c];
+        for (int k = 0; k < 5; ++k) t[k] += s * dq[c][k];
+        if (admissible(t)) break;
+      }
+      if (halving > 10) {
+        flow::State t = q[c];
+        for (int k = 0; k < 5; ++k) t[k] += dq[c][k];
+        if (vacuum_fix && vacuum_fix(q[c], t)) {
+          fixed_[c] = t;
+          ++fixes;
+        } else {
+          fixed_[c] = q[c];  // this iteration leaves the cell as it is
+          ++cut;
+        }
+        s = 0.0;
+      }
+      fraction_[c] = s;
+      cut += s < 1.0 && s > 0.0;
+    }
+  }
+  if (bad == nc) {
+#pragma omp parallel for schedule(static)
+    for (mesh::Index c = 0; c < nc; ++c) {
+      if (fraction_[c] == 0.0)
+        q[c] = fixed_[c];
+      else
+        for (int k = 0; k < 5; ++k) q[c][k] += fraction_[c] * dq[c][k];
+    }
+    vacuum_fixes += fixes;
+    troubled_.clear();
+    for (mesh::Index c = 0; c < nc; ++c)
+      if (fraction_[c] < std::abs(relaxed_[c]) || relaxed_[c] < 0.0) troubled_.push_back(c);
+    return cut;
+  }
+  const auto& x = residual_.mesh().cell_centroid[bad];
+  std::ostringstream e;
+  e << "non-physical LU-SGS update in cell " << bad << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+    << "), step " << step_index + 1 << ": density " << q[bad][0] << ", pressure " << gas.pressure(q[bad])
+    << ", update of density " << dq[bad][0];
+  throw NonPhysicalState(e.str(), bad);
+}
+
+}  // namespace ft::timestep
