@@ -2,6 +2,7 @@
 // free-stream preservation on moving meshes (with the GCL switched off as negative control), and
 // the spring analogy.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -144,14 +145,14 @@ TEST(Motion, DualTimeKeepsTheFreeStreamOnADeformingMeshOnlyWithTheGcl) {
 // step of 0.1 with 10 pseudo-time iterations. LU-SGS at CFL 100 brings the unsteady residual down
 // more than 2.5 orders (3.1), two orders further than the four-stage scheme at CFL 0.8 (0.6).
 TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
-  auto drop = [](timestep::InnerSolver solver, double cfl) {
+  auto drop = [](timestep::InnerSolver solver, double cfl, int threads, std::vector<flow::State>& q) {
     mesh::TetMesh m = box(6, 0.3);
     flow::FlowConfig cfg = uniform_stream();
     cfg.limiter = flow::Limiter::Venkatakrishnan;
     flow::Residual residual(m, cfg);
     motion::AleGeometry ale(m);
     timestep::DualTime dual(residual, ale, {0.1, cfl, 10, 16.0, false, solver});
-    std::vector<flow::State> q(size_t(m.n_cells()));
+    q.resize(size_t(m.n_cells()));
     for (mesh::Index c = 0; c < m.n_cells(); ++c) {
       flow::Primitive w = cfg.free_stream.primitive();
       const Vec3& x = m.cell_centroid[c];
@@ -160,12 +161,18 @@ TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
     }
     std::vector<Vec3> x(m.x.size());
     for (size_t i = 0; i < x.size(); ++i) x[i] = wobble(m.x[i], 0.5);
+    omp_set_num_threads(threads);
     EXPECT_EQ(dual.step(q, x, 0), 10);
+    omp_set_num_threads(2);
     return std::log10(dual.first_residual() / dual.last_residual());
   };
-  const double lu = drop(timestep::InnerSolver::LuSgs, 100.0), rk = drop(timestep::InnerSolver::RungeKutta, 0.8);
+  std::vector<flow::State> q1, q2, q_rk;
+  const double lu = drop(timestep::InnerSolver::LuSgs, 100.0, 1, q1);
+  const double rk = drop(timestep::InnerSolver::RungeKutta, 0.8, 2, q_rk);
   EXPECT_GT(lu, 2.5) << "LU-SGS " << lu << " orders, RK4 " << rk;
   EXPECT_GT(lu, rk + 2.0) << "LU-SGS " << lu << " orders, RK4 " << rk;
+  drop(timestep::InnerSolver::LuSgs, 100.0, 2, q2);
+  EXPECT_EQ(q1, q2);  // the sweeps are serial: the same bits on any number of threads
 }
 
 // The BDF2 face speeds sum to the BDF2 volume derivative: sum_f a_t |S_f| over a cell equals
