@@ -66,7 +66,7 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
       break;
     if (options_.solver == InnerSolver::LuSgs) {
       lu_sgs_.solve(q, r_, ale_.face_speed(), *term_.volume, term_.a0 / term_.dt, options_.cfl, dq_);
-      cut_updates_ += lu_sgs_.apply(q, dq_, step_index, vacuum_fix_, vacuum_fixes_);
+      lu_sgs_.apply(q, dq_, step_index, vacuum_fix_);
       if (!lu_sgs_.troubled_cells().empty()) {  // held at first order from now on, as RungeKutta4's fallback does
         residual_.set_fallback_cells(lu_sgs_.troubled_cells(), q);
         residual_.end_fallback_step();

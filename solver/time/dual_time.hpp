@@ -47,10 +47,6 @@ class DualTime {
   // Unsteady residual (RungeKutta4::unsteady_residual) of the step's first and last iteration.
   double first_residual() const { return first_; }
   double last_residual() const { return last_; }
-  // Cells whose LU-SGS update was cut to keep them physical, over all steps.
-  long cut_updates() const { return cut_updates_; }
-  // LU-SGS: cells given the vacuum fix (RungeKutta4::fix_vacuum), over all steps.
-  long vacuum_fixes() const { return vacuum_fixes_; }
   // Whether the last step's iterations reached the drop of inner_orders.
   bool converged() const { return converged_; }
   // Seconds spent moving the mesh's geometry (AleGeometry::to_level: geometry, swept volumes,
@@ -70,7 +66,6 @@ class DualTime {
   std::vector<double> lambda_, dtau_;
   LuSgs lu_sgs_;
   std::vector<flow::State> r_, dq_;  // LU-SGS: R*, the update
-  long cut_updates_ = 0, vacuum_fixes_ = 0;
   LuSgs::VacuumFix vacuum_fix_;
   double unsteady_residual(const std::vector<flow::State>& q);  // LU-SGS: R* into r_, its norm
   double first_ = 0, last_ = 0, geometry_seconds_ = 0;

@@ -17,7 +17,7 @@ LuSgs::LuSgs(const flow::Residual& residual)
     : residual_(residual), face_lambda_(size_t(residual.mesh().n_faces())),
       diagonal_(size_t(residual.mesh().n_cells())),
       fraction_(size_t(residual.mesh().n_cells())), fixed_(size_t(residual.mesh().n_cells())),
-      relaxed_(size_t(residual.mesh().n_cells())) {}
+      troubled_flag_(size_t(residual.mesh().n_cells())) {}
 
 void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::State>& r_star,
                   const std::vector<double>& face_speed, const std::vector<double>& volume, double a0_over_dt,
@@ -71,8 +71,8 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
   }
 }
 
-long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
-                  const VacuumFix& vacuum_fix, long& vacuum_fixes) {
+void LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
+                  const VacuumFix& vacuum_fix) {
   const flow::Gas& gas = residual_.config().gas;
   const mesh::Index nc = residual_.mesh().n_cells();
   auto admissible = [&](const flow::State& t) { return t[0] > 0.0 && gas.pressure(t) > 0.0 && std::isfinite(t[4]); };
@@ -83,9 +83,8 @@ long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
     for (double v : dq[c]) finite = finite && std::isfinite(v);
     if (!finite) bad = std::min(bad, c);
   }
-  long cut = 0, fixes = 0;
   if (bad == nc) {  // the fraction of each cell's update first, so that a failure leaves q as it was
-#pragma omp parallel for reduction(+ : cut, fixes) reduction(min : bad) schedule(static)
+#pragma omp parallel for reduction(min : bad) schedule(static)
     for (mesh::Index c = 0; c < nc; ++c) {
       // At most kMaxChange of the cell's density and (linearised) pressure in one iteration.
       const flow::Primitive w = gas.primitive(q[c]);
@@ -94,7 +93,6 @@ long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
       double s = 1.0;
       if (std::abs(dq[c][0]) > kMaxChange * w.rho) s = kMaxChange * w.rho / std::abs(dq[c][0]);
       if (std::abs(dp) > kMaxChange * w.p) s = std::min(s, kMaxChange * w.p / std::abs(dp));
-      relaxed_[c] = dq[c][0] < -kCollapse * w.rho ? -s : s;  // negative: the density collapses
       int halving = 0;
       for (; halving <= 10; ++halving, s *= 0.5) {
         flow::State t = q[c];
@@ -104,17 +102,11 @@ long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
       if (halving > 10) {
         flow::State t = q[c];
         for (int k = 0; k < 5; ++k) t[k] += dq[c][k];
-        if (vacuum_fix && vacuum_fix(q[c], t)) {
-          fixed_[c] = t;
-          ++fixes;
-        } else {
-          fixed_[c] = q[c];  // this iteration leaves the cell as it is
-          ++cut;
-        }
+        fixed_[c] = vacuum_fix && vacuum_fix(q[c], t) ? t : q[c];  // else this iteration leaves the cell as it is
         s = 0.0;
       }
       fraction_[c] = s;
-      cut += s < 1.0 && s > 0.0;
+      troubled_flag_[c] = halving > 0 || dq[c][0] < -kCollapse * w.rho;
     }
   }
   if (bad == nc) {
@@ -125,11 +117,10 @@ long LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
       else
         for (int k = 0; k < 5; ++k) q[c][k] += fraction_[c] * dq[c][k];
     }
-    vacuum_fixes += fixes;
     troubled_.clear();
     for (mesh::Index c = 0; c < nc; ++c)
-      if (fraction_[c] < std::abs(relaxed_[c]) || relaxed_[c] < 0.0) troubled_.push_back(c);
-    return cut;
+      if (troubled_flag_[c]) troubled_.push_back(c);
+    return;
   }
   const auto& x = residual_.mesh().cell_centroid[bad];
   std::ostringstream e;

@@ -23,8 +23,8 @@
 // The sweeps are serial (each cell waits for its lower neighbours): the result does not depend
 // on the thread count. A cell's update changes its density and pressure by at most 20 % (apply);
 // one that would still leave them non-positive takes the largest of 1/2, ..., 1/1024 of it that
-// does not (counted); one near vacuum where none does
-// gets the four-stage scheme's vacuum fix (RungeKutta4::fix_vacuum, counted apart), any other
+// does not; one near vacuum where none does gets
+// the four-stage scheme's vacuum fix (RungeKutta4::fix_vacuum), any other
 // keeps its state for the iteration (a pseudo-time step may skip a cell: the converged state is
 // the same).
 #include <functional>
@@ -44,19 +44,19 @@ class LuSgs {
              double cfl, std::vector<flow::State>& dq);
   // q += dq, cell by cell, the update of a cell scaled down to change its density and its
   // (linearised) pressure by at most 20 % (the usual relaxation of implicit solvers; without it
-  // the iterations blow up in the near-vacuum expansion behind a capsule's shoulder at CFL 10), then
-  // halved until its density and pressure are positive (at most 10 times); where that fails, vacuum_fix(q_i, q_i + dq_i) may make the full
-  // update admissible (true if it did), and otherwise the cell keeps its state this iteration.
-  // Returns the cells that were cut or kept; adds the fixed ones to vacuum_fixes. Throws
-  // NonPhysicalState (q unchanged) naming the first cell whose update is not finite.
+  // the iterations blow up next to a capsule's leeward afterbody at CFL 10), then halved until
+  // its density and pressure are positive (at most 10 times); where that fails,
+  // vacuum_fix(q_i, q_i + dq_i) may make the full update admissible (true if it did), and
+  // otherwise the cell keeps its state this iteration. Throws NonPhysicalState (q unchanged)
+  // naming the first cell whose update is not finite.
   using VacuumFix = std::function<bool(const flow::State& before, flow::State& after)>;
+  void apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
+             const VacuumFix& vacuum_fix);
   // The cells the last apply() had to halve, fix or keep (admissibility, not the 20 % relaxation),
   // and those whose update asked for more than half their density: the second-order fluxes of a
   // cell next to the leeward afterbody drain its mass at constant pressure (coarse capsule at
   // 24 deg), which the relaxation only slows down; the caller holds them at first order.
   const std::vector<mesh::Index>& troubled_cells() const { return troubled_; }
-  long apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
-             const VacuumFix& vacuum_fix, long& vacuum_fixes);
 
  private:
   const flow::Residual& residual_;
@@ -64,7 +64,7 @@ class LuSgs {
   std::vector<double> diagonal_;
   std::vector<double> fraction_;   // apply(): the part of each cell's update taken (0: fixed_)
   std::vector<flow::State> fixed_;  // apply(): a vacuum cell's fixed state
-  std::vector<double> relaxed_;     // apply(): the fraction the 20 % relaxation allowed
+  std::vector<char> troubled_flag_;  // apply(): per cell, whether it is one of troubled_cells()
   std::vector<mesh::Index> troubled_;
 };
 
