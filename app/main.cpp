@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "io/case_file.hpp"
 #include "io/case_schema.hpp"
@@ -83,11 +85,23 @@ int cmd_run(const CaseArgs& a) {
       const auto& d = c.resolved["dynamics"];
       const bool known = before.is_object() && before.contains("dynamics") && before["dynamics"].is_object();
       const auto old_d = known ? before["dynamics"] : nlohmann::json::object();
-      const bool stricter = known && old_d.value("trim_window", -1) == d["trim_window"].get<int>() &&
-                            d["trim_rate_tol"].get<double>() <= old_d.value("trim_rate_tol", 0.0) &&
-                            d["trim_cm_tol"].get<double>() <= old_d.value("trim_cm_tol", 0.0) &&
-                            (d["trim_rate_tol"].get<double>() < old_d.value("trim_rate_tol", 0.0) ||
-                             d["trim_cm_tol"].get<double>() < old_d.value("trim_cm_tol", 0.0));
+      // Tolerances of the criterion that decides (eq. 13's two, or the band's).
+      auto tols = [](const nlohmann::json& dd) {
+        return dd.value("trim_criterion", std::string("eq13")) == "band"
+                   ? std::vector<double>{dd.value("trim_band_deg", 0.0)}
+                   : std::vector<double>{dd.value("trim_rate_tol", 0.0), dd.value("trim_cm_tol", 0.0)};
+      };
+      const bool same_windows =
+          known && old_d.value("trim_window", -1) == d["trim_window"].get<int>() &&
+          old_d.value("trim_criterion", std::string("eq13")) == d["trim_criterion"].get<std::string>() &&
+          old_d.value("trim_band_time", 10.0) == d["trim_band_time"].get<double>();
+      const std::vector<double> now = tols(d), was = known ? tols(old_d) : std::vector<double>{};
+      bool stricter = same_windows && now.size() == was.size(), strictly = false;
+      for (size_t i = 0; stricter && i < now.size(); ++i) {
+        stricter = now[i] <= was[i];
+        strictly = strictly || now[i] < was[i];
+      }
+      stricter = stricter && strictly;
       if (!stricter) {
         std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
                   << s.value("steps", 0L) << " steps; nothing to resume (only a stricter "

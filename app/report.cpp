@@ -219,8 +219,11 @@ json report_run(const fs::path& dir, const json& s) {
   if (s.contains("reason")) rows.push_back({"reason", value_text(s["reason"])});
   for (const char* k : {"alpha_trim_deg", "criterion_met", "steps", "physical_time", "wall_seconds", "cells", "reference_velocity"})
     if (s.contains(k)) rows.push_back({k, value_text(s[k])});
+  if (s.contains("motion"))
+    for (const char* k : {"trim_criterion", "alpha_band_mean_deg", "alpha_band_deg", "band_time", "final_alpha_deg"})
+      if (s["motion"].contains(k)) rows.push_back({std::string("motion ") + k, value_text(s["motion"][k])});
   if (s.contains("steady"))
-    for (const char* k : {"alpha_deg", "iterations", "stopped_by", "cm", "ca", "cn", "seconds"})
+    for (const char* k : {"alpha_deg", "iterations", "stopped_by", "cm", "ca", "cn", "seconds", "start_from"})
       if (s["steady"].contains(k)) rows.push_back({std::string("steady ") + k, value_text(s["steady"][k])});
   r.table({"quantity", "value"}, rows, {});
   if (status != "complete")

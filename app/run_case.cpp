@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "io/checkpoint.hpp"
 #include "io/vtu_fields.hpp"
 #include "run/steady.hpp"
 #include "run/unsteady.hpp"
@@ -62,6 +63,49 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
   }
   out["fallback_cells_most"] = top;
 }
+
+// The steady start kept for runs of the same mesh and flow (steady.start_from): what it depends
+// on (the geometry, mesh, flow and steady keys and the cell count), the state, the residual's
+// held cells and limiter, and the summary of the iterations. Taking it is the same bits as
+// solving again (the solver is deterministic for a given thread count).
+std::string steady_fingerprint(const io::Case& c, long cells) {
+  nlohmann::ordered_json f;
+  for (const char* k : {"geometry", "mesh", "flow", "steady"}) f[k] = c.resolved[k];
+  f["steady"].erase("start_from");
+  f["cells"] = cells;
+  return f.dump();
+}
+
+void save_steady_start(const std::string& path, const std::string& fingerprint, const std::vector<flow::State>& q,
+                       const flow::Residual& residual, const nlohmann::ordered_json& summary,
+                       const std::vector<int32_t>& fallback_steps) {
+  io::CheckpointWriter w(path);
+  w.put("start.fingerprint", fingerprint);
+  w.put("start.q", q);
+  residual.save(w);
+  w.put("start.summary", summary.dump());
+  w.put("start.fallback_steps", fallback_steps);
+  w.commit();
+}
+
+void load_steady_start(const std::string& path, const std::string& fingerprint, std::vector<flow::State>& q,
+                       flow::Residual& residual, nlohmann::ordered_json& summary, std::vector<int32_t>& fallback_steps) {
+  io::CheckpointReader r(path);
+  std::string f, text;
+  r.get("start.fingerprint", f);
+  if (f != fingerprint) {  // name the keys that differ
+    const auto there = nlohmann::ordered_json::parse(f), here = nlohmann::ordered_json::parse(fingerprint);
+    std::ostringstream e;
+    e << "key \"steady.start_from\": " << path << " is the steady start of another case; these differ:";
+    for (const auto& d : nlohmann::ordered_json::diff(there, here)) e << " " << d["path"].get<std::string>();
+    throw io::CaseError(e.str());
+  }
+  r.get("start.q", q, long(q.size()));
+  residual.load(r);
+  r.get("start.summary", text);
+  summary = nlohmann::ordered_json::parse(text);
+  r.get("start.fallback_steps", fallback_steps);
+}
 }  // namespace
 
 // SIGINT / SIGTERM during a motion run: checkpoint after the step and stop.
@@ -76,7 +120,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   std::ofstream hist(hist_path, resume ? std::ios::app : std::ios::trunc);
   if (!resume)
     hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual,inner_iterations,"
-            "inner_drop_orders\n";
+            "inner_drop_orders,alpha_band_deg,alpha_band_mean_deg\n";
   hist << std::setprecision(17);  // a resumed run's rows compare bit for bit
   std::cout << c.dynamics.mode << " motion from alpha " << c.flow.alpha_deg << " deg (time in D / U_ref, U_ref = "
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
@@ -134,7 +178,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
       if (c.dynamics.fields_every > 0 && r.step % c.dynamics.fields_every == 0) write_series(r.step, r.t);
       hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
            << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "," << r.inner_iterations
-           << "," << r.inner_drop_orders << "\n" << std::flush;
+           << "," << r.inner_drop_orders << "," << r.band_deg << "," << r.band_mean_deg << "\n" << std::flush;
       if (first_step < 0) first_step = r.step - 1;
       if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -154,7 +198,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
         last_line_cm = std::abs(r.cm);
         std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
                   << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
-                  << r.dcm_dt << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
+                  << r.dcm_dt << "  band " << std::setw(10) << r.band_deg << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
                   << r.inner_drop_orders << std::setprecision(6) << " orders)  elapsed " << std::setw(7) << elapsed
                   << " s  (" << seconds_per_step << " s/step)  est. to trim " << estimate << "\n" << std::flush;
       }
@@ -169,8 +213,15 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
                    {"inner_iterations_total", u.inner_iterations}, {"inner_iterations_max", u.inner_max},
                    {"steps_inner_not_converged", u.inner_not_converged},
                    {"final_alpha_deg", u.alpha_deg}, {"final_cm", u.cm}};
+    const bool band = c.dynamics.trim_criterion == "band";
+    s["motion"]["trim_criterion"] = c.dynamics.trim_criterion;
+    // Alpha over the last dynamics.trim_band_time, whichever criterion stopped the run.
+    auto number_or_null = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+    s["motion"]["alpha_band_deg"] = number_or_null(u.band_width_deg);
+    s["motion"]["alpha_band_mean_deg"] = number_or_null(u.band_mean_deg);
+    s["motion"]["band_time"] = c.dynamics.trim_band_time;
     s["criterion_met"] = met;
-    s["alpha_trim_deg"] = met ? nlohmann::ordered_json(u.alpha_deg) : nlohmann::ordered_json(nullptr);
+    s["alpha_trim_deg"] = met ? nlohmann::ordered_json(band ? u.band_mean_deg : u.alpha_deg) : nlohmann::ordered_json(nullptr);
     s["steps"] = u.steps;
     s["physical_time"] = u.t;
     s["wall_seconds"] = u.wall_seconds;
@@ -180,7 +231,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     s["status"] = "complete";
     if (c.dynamics.mode == "free" && !met) {
       s["status"] = "incomplete";
-      s["reason"] = "trim criterion (eq. 13) not met in dynamics.max_steps";
+      s["reason"] = std::string(band ? "settling band" : "trim criterion (eq. 13)") + " not met in dynamics.max_steps";
     }
     if (u.stopped_by == "interrupted") {
       s["status"] = "interrupted";
@@ -193,8 +244,11 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
               << u.output_seconds << " s";
     if (c.dynamics.time_integration == "dual_time")
       std::cout << "; " << u.inner_iterations << " pseudo-time iterations, at most " << u.inner_max << " in a step";
-    std::cout << "): alpha " << u.alpha_deg << " deg, Cm " << u.cm
-              << (met ? " (trim criterion met)" : "") << "\n";
+    std::cout << "): alpha " << u.alpha_deg << " deg, Cm " << u.cm << (met ? " (trim criterion met)" : "");
+    if (!std::isnan(u.band_mean_deg))
+      std::cout << "; over the last " << c.dynamics.trim_band_time << " time units alpha " << u.band_mean_deg
+                << " deg on average, band " << u.band_width_deg << " deg";
+    std::cout << "\n";
   } catch (const run::MeshInverted& e) {
     s["status"] = "failed";
     s["reason"] = e.what();
@@ -226,35 +280,56 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         run_motion(c, residual, moving, q, dir, s, true);
         throw Done{};
       }
-      std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
-      HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
-      const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
-        history.write(h);
-        if (h.iteration % 500 == 1)
-          std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
-                    << std::setprecision(3) << h.residual_rho << std::defaultfloat
-                    << std::setprecision(6) << "  CA " << h.ca << "  CN " << h.cn << "  Cm " << h.cm
-                    << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells
-                    << ")  vacuum fixes " << h.vacuum_cells
-                    << "\n" << std::flush;
-      });
-      std::vector<double> p_wall;
-      residual.boundary_pressure(q, p_wall);
-      io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &r.fallback_steps);
-      io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
-      s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
-                     {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
-                     {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
-                     {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
-                     {"vacuum_cells_total", r.total_vacuum_cells},
-                     {"last_fallback_iteration", r.last_fallback_iteration},
-                     {"seconds", r.seconds}};
-      std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down "
-                << r.residual_drop_orders << " orders), " << r.seconds << " s: CA " << r.loads.ca
-                << ", CN " << r.loads.cn << ", Cm " << r.loads.cm << "\n";
-      report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
-      s["status"] = r.stopped_by == "max_iterations" ? "incomplete" : "complete";
-      if (r.stopped_by == "max_iterations") s["reason"] = "not converged in steady.max_iterations";
+      const std::string fingerprint = steady_fingerprint(c, m.n_cells());
+      const std::string& start = c.steady.start_from;
+      if (!start.empty() && std::filesystem::exists(start)) {
+        std::vector<int32_t> fallback_steps;
+        load_steady_start(start, fingerprint, q, residual, s["steady"], fallback_steps);
+        s["steady"]["start_from"] = start;
+        std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg taken from " << start << " ("
+                  << s["steady"]["iterations"] << " iterations there): Cm " << s["steady"]["cm"] << "\n";
+        const std::filesystem::path history = std::filesystem::path(start).parent_path() / "history.csv";
+        if (std::filesystem::exists(history))
+          std::filesystem::copy_file(history, dir + "/history.csv", std::filesystem::copy_options::overwrite_existing);
+        std::vector<double> p_wall;
+        residual.boundary_pressure(q, p_wall);
+        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps);
+        io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+      } else {
+        if (!start.empty())
+          std::cout << "steady.start_from: " << start << " does not exist (yet): solving the steady start here\n";
+        std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
+        HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
+        const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
+          history.write(h);
+          if (h.iteration % 500 == 1)
+            std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
+                      << std::setprecision(3) << h.residual_rho << std::defaultfloat
+                      << std::setprecision(6) << "  CA " << h.ca << "  CN " << h.cn << "  Cm " << h.cm
+                      << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells
+                      << ")  vacuum fixes " << h.vacuum_cells
+                      << "\n" << std::flush;
+        });
+        std::vector<double> p_wall;
+        residual.boundary_pressure(q, p_wall);
+        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &r.fallback_steps);
+        io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+        s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
+                       {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
+                       {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
+                       {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
+                       {"vacuum_cells_total", r.total_vacuum_cells},
+                       {"last_fallback_iteration", r.last_fallback_iteration},
+                       {"seconds", r.seconds}};
+        std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down "
+                  << r.residual_drop_orders << " orders), " << r.seconds << " s: CA " << r.loads.ca
+                  << ", CN " << r.loads.cn << ", Cm " << r.loads.cm << "\n";
+        report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
+        save_steady_start(dir + "/steady_start.bin", fingerprint, q, residual, s["steady"], r.fallback_steps);
+      }
+      const bool capped = s["steady"]["stopped_by"] == "max_iterations";
+      s["status"] = capped ? "incomplete" : "complete";
+      if (capped) s["reason"] = "not converged in steady.max_iterations";
       if (c.dynamics.mode != "fixed") {
         s["status"] = "running";  // what --resume reads if this process is killed
         s["mesh"] = mesh_summary;

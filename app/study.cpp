@@ -124,6 +124,23 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
   return out;
 }
 
+// Runs whose geometry, mesh, flow and steady keys are the same (the five note cases: only the
+// dynamics differ) share one steady start: each later one takes the first one's
+// steady_start.bin (steady.start_from), the same bits as solving it again.
+void share_steady_starts(const std::vector<Member>& members) {
+  std::map<std::string, std::string> first;  // the sections' text -> the first run's start file
+  for (const auto& m : members) {
+    json j = read_json(m.case_path, "the run's case file");
+    if (j.contains("steady") && j["steady"].contains("start_from")) continue;  // the case's own
+    json key;
+    for (const char* k : {"geometry", "mesh", "flow", "steady"}) key[k] = j.contains(k) ? j[k] : json::object();
+    const auto [it, inserted] = first.emplace(key.dump(), fs::absolute(m.dir + "/steady_start.bin").string());
+    if (inserted) continue;
+    j["steady"]["start_from"] = it->second;
+    std::ofstream(m.case_path) << j.dump(2) << "\n";
+  }
+}
+
 json read_summary(const Member& m) {
   std::ifstream in(m.dir + "/summary.json");
   if (!in) return nullptr;
@@ -190,6 +207,7 @@ json run_study(const std::string& path, int parallel_override, const std::string
   fs::create_directories(dir);
 
   const std::vector<Member> members = members_of(path, st, dir);
+  share_steady_starts(members);
   for (const auto& m : members) io::load_case(m.case_path);  // every member valid before any runs
   const int threads = std::max(1, omp_get_num_procs() / parallel);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();

@@ -142,6 +142,26 @@ check "stricter criterion: uninterrupted run" "$exe" run "$work/strict.json" --o
 check "stricter criterion: same motion" cmp <(cut -d, -f1-8,10- "$work/met/history_motion.csv") \
   <(cut -d, -f1-8,10- "$work/strict/history_motion.csv")
 
+# The settling band (alpha within the band over the window; so wide here that it holds as soon
+# as the window is full): the trim angle is then alpha's mean over the window.
+sed 's/"trim_window": 2,/"trim_criterion": "band", "trim_band_time": 0.1, "trim_band_deg": 90,/' "$work/met.json" >"$work/band.json"
+check "band criterion run" "$exe" run "$work/band.json" --out "$work/band"
+check "band: met" grep -q '"criterion_met": true' "$work/band/summary.json"
+band_trim=$(grep -o '"alpha_trim_deg": [-0-9.e]*' "$work/band/summary.json" | cut -d' ' -f2)
+band_mean=$(grep -o '"alpha_band_mean_deg": [-0-9.e]*' "$work/band/summary.json" | cut -d' ' -f2)
+if [ -n "$band_trim" ] && [ "$band_trim" = "$band_mean" ]; then passes=$((passes + 1)); else
+  fails=$((fails + 1)); echo "FAIL: band: trim '$band_trim' is not the window's mean '$band_mean'"; fi
+
+# A shared steady start (steady.start_from): the same motion, bit for bit, as solving it again;
+# the start of another case is refused, naming the keys that differ.
+python3 -c "import json,sys; a=json.load(open(sys.argv[1])); a['steady']['start_from']=sys.argv[2]; json.dump(a,open(sys.argv[3],'w'))" \
+  "$work/ck.json" "$work/ck_a/steady_start.bin" "$work/ck_shared.json"
+check "shared start: run" "$exe" run "$work/ck_shared.json" --out "$work/ck_shared"
+check "shared start: taken" grep -q '"start_from":' "$work/ck_shared/summary.json"
+check "shared start: same history" cmp "$work/ck_a/history_motion.csv" "$work/ck_shared/history_motion.csv"
+sed 's/"order": 2/"order": 2, "alpha_deg": 20/' "$work/ck_shared.json" >"$work/ck_other.json"
+expect_error "shared start of another case" 2 'differ: /flow/alpha_deg' "$exe" run "$work/ck_other.json" --out "$work/ck_other"
+
 # A study: two initial angles in parallel processes; run again, it keeps what finished.
 cat >"$work/study_base.json" <<JSON
 { "name": "base", "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },

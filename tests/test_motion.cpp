@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "flow/residual.hpp"
@@ -221,6 +222,51 @@ TEST(Motion, PitchStepIsSecondOrder) {
   const double exact = 0.1 * std::exp(-z * wn * 2.0) * (std::cos(wd * 2.0) + z * wn / wd * std::sin(wd * 2.0));
   const double e1 = std::abs(run(0.02) - exact), e2 = std::abs(run(0.01) - exact);
   EXPECT_GT(std::log2(e1 / e2), 1.8);
+}
+
+// The settling band: on a decaying oscillation about 20 deg it holds only once the swing over the
+// window is below the band, and its mean is then the centre, not the phase the run stopped at;
+// eq. 13 on the same signal holds at an instant where Cm is small and flat. A restored criterion
+// continues exactly.
+TEST(Motion, SettlingBandStopsOnTheMeanNotMidSwing) {
+  const double w = 0.7, lambda = 0.08, dt = 0.2;
+  auto alpha = [&](double t) { return 20.0 + 2.0 * std::exp(-lambda * t) * std::cos(w * t); };
+  auto cm = [&](double t) { return -2e-3 * (alpha(t) - 20.0) + 1e-3 * std::exp(-lambda * t); };  // a lag
+  dynamics::TrimSettings band{true, 5, 1e-4, 5e-5, 20.0, 0.2};
+  dynamics::TrimSettings eq13 = band;
+  eq13.band = false;
+  eq13.rate_tol = 2e-3, eq13.cm_tol = 4e-4;
+  dynamics::TrimCriterion cb(band), ce(eq13);
+  double t_band = NAN, t_eq13 = NAN;
+  std::unique_ptr<dynamics::TrimCriterion> copy;
+  for (int n = 1; n <= 2000 && std::isnan(t_band); ++n) {
+    const double t = n * dt;
+    if (cb.add(t, cm(t), alpha(t))) t_band = t;
+    if (ce.add(t, cm(t), alpha(t)) && std::isnan(t_eq13)) t_eq13 = t;
+    if (t < 20.0) {
+      EXPECT_TRUE(std::isnan(cb.band_mean_deg()));
+    }
+    if (copy) copy->add(t, cm(t), alpha(t));
+    if (n == 100) {  // a checkpoint: the restored copy goes on exactly as the original
+      std::vector<double> ts, cms, bt, ba;
+      cb.samples(ts, cms, bt, ba);
+      copy = std::make_unique<dynamics::TrimCriterion>(band);
+      copy->restore(ts, cms, cb.rate(), bt, ba);
+    }
+  }
+  ASSERT_TRUE(copy);
+  EXPECT_EQ(copy->band_mean_deg(), cb.band_mean_deg());
+  EXPECT_EQ(copy->band_width_deg(), cb.band_width_deg());
+  EXPECT_EQ(copy->rate(), cb.rate());
+  ASSERT_FALSE(std::isnan(t_band));
+  // The swing over the last 20 time units: 2 (e^(-lambda (t - 20)) + e^(-lambda t)) at most.
+  EXPECT_LE(cb.band_width_deg(), 0.2);
+  EXPECT_GT(4.0 * std::exp(-lambda * (t_band - 20.0 - 2 * M_PI / w)), 0.2);  // not long after it could have
+  EXPECT_NEAR(cb.band_mean_deg(), 20.0, 0.02);
+  // Eq. 13 held much earlier, where alpha was still far from 20.
+  ASSERT_FALSE(std::isnan(t_eq13));
+  EXPECT_LT(t_eq13, t_band - 10.0);
+  EXPECT_GT(std::abs(alpha(t_eq13) - 20.0), 0.1);
 }
 
 TEST(Motion, SpringsFollowTheBodyAndKeepTheMeshValid) {

@@ -5,9 +5,9 @@
 //     degree either side of it, the zero of Cm by linear interpolation between the bracketing pair.
 // Required: free (springs) within 0.1 deg of the static trim, and within 0.05 deg of the rigid
 // mode. The free runs are the note case 3's (cases/note_case3.json: Venkatakrishnan's limiter,
-// LU-SGS pseudo-time iterations) but with dt 0.1 and |Cm| <= 1e-5 instead of 5e-5, so that the
-// criterion's own tolerance (|Cm| / |dCm/dalpha|, about 0.005 deg) is small against the
-// differences compared. (The five note cases' agreement is the five-case study's spread.)
+// LU-SGS pseudo-time iterations, dt 0.2, the settling band: alpha within 0.1 deg over 20 time
+// units, the trim angle its mean there; eq. 13 stops runs mid-swing). (The five note cases'
+// agreement is the five-case study's spread.)
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -27,19 +27,19 @@ nlohmann::ordered_json consistency(const Options& opt) {
     return io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
         "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "limiter": "venkatakrishnan"},
         "steady": {"max_iterations": 4000},
-        "dynamics": {"mode": "free", "damping": 0.03, "inertia": 0.1, "time_step": 0.1, "inner_iterations": 30,
+        "dynamics": {"mode": "free", "damping": 0.03, "inertia": 0.1, "time_step": 0.2, "inner_iterations": 30,
                      "inner_solver": "lu_sgs", "inner_cfl": 3, "inner_limiter": "live",
-                     "trim_window": 10, "trim_rate_tol": 1e-4, "trim_cm_tol": 1e-5, "mesh_motion": ")" + motion + R"(", "checkpoint_every": 0,
-                     "fields_every": 0, "max_steps": 4000}})",
+                     "trim_criterion": "band", "trim_band_time": 20, "trim_band_deg": 0.1,
+                     "mesh_motion": ")" + motion + R"(", "checkpoint_every": 0, "fields_every": 0, "max_steps": 1000}})",
                           "consistency (" + level + " capsule, " + motion + ")");
   };
   const io::Case c = make_case("springs");
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
   std::cout << "consistency: " << level << " capsule mesh (" << m0.n_cells() << " cells), note case 3 from 15 deg, "
-            << "|Cm| <= 1e-5\n";
+            << "settling band 0.1 deg over 20 D/U\n";
   std::vector<flow::State> q_start;
   nlohmann::ordered_json out{{"name", "consistency"}, {"level", level}, {"cells", m0.n_cells()}};
-  double trim[2] = {NAN, NAN};
+  double trim[2] = {NAN, NAN}, springs_final_alpha = NAN;
   bool met_all = true;
   int k = 0;
   for (const std::string motion : {"springs", "rigid"}) {
@@ -58,15 +58,19 @@ nlohmann::ordered_json consistency(const Options& opt) {
     const run::UnsteadyResult u = run::run_unsteady(residual, m, q, cm, nullptr);
     const bool met = u.stopped_by == "criterion";
     met_all = met_all && met;
-    trim[k++] = u.alpha_deg;
-    std::cout << "  free, " << motion << ": alpha " << std::setprecision(8) << u.alpha_deg << std::setprecision(6)
-              << " deg at t = " << u.t << " (" << u.steps << " steps, " << u.stopped_by << ", " << u.wall_seconds
-              << " s)\n" << std::flush;
-    out["free_" + motion] = {{"alpha_trim_deg", u.alpha_deg}, {"criterion_met", met}, {"steps", u.steps},
+    if (k == 0) springs_final_alpha = u.alpha_deg;
+    trim[k++] = u.band_mean_deg;  // (NaN if the band never held)
+    std::cout << "  free, " << motion << ": alpha " << std::setprecision(8) << u.band_mean_deg << std::setprecision(6)
+              << " deg on average over the last 20 D/U (band " << u.band_width_deg << " deg) at t = " << u.t << " ("
+              << u.steps << " steps, " << u.stopped_by << ", " << u.wall_seconds << " s; alpha there " << u.alpha_deg
+              << ")\n" << std::flush;
+    auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+    out["free_" + motion] = {{"alpha_trim_deg", number(u.band_mean_deg)}, {"alpha_band_deg", number(u.band_width_deg)},
+                             {"final_alpha_deg", u.alpha_deg}, {"criterion_met", met}, {"steps", u.steps},
                              {"physical_time", u.t}, {"wall_seconds", u.wall_seconds}};
   }
   // The force-measuring method around the free run's trim.
-  const double a_mid = std::round(trim[0]);
+  const double a_mid = std::round(std::isnan(trim[0]) ? springs_final_alpha : trim[0]);
   std::vector<double> alphas{a_mid - 1, a_mid, a_mid + 1}, cms;
   std::vector<flow::State> q = q_start;
   for (double a : alphas) {

@@ -6,7 +6,8 @@
 // stage k-1, pitch_stage); dual-time runs by pitch_step.
 //
 // Trim criterion (eq. 13): over the last `window` steps, |(Cm^n - Cm^(n-window)) /
-// (t^n - t^(n-window))| <= rate_tol and |Cm^n| <= cm_tol.
+// (t^n - t^(n-window))| <= rate_tol and |Cm^n| <= cm_tol; or the settling band below.
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <utility>
@@ -41,37 +42,75 @@ inline PitchState pitch_step(const PitchState& s, double dt, double cm, double c
   return {s.theta + 0.5 * dt * (s.omega + omega), omega};
 }
 
+// The settling band (dynamics.trim_criterion "band", not the note's): over the last band_time
+// time units (at least one pitch period) alpha stays within band_deg; the trim angle is then
+// the time mean of alpha over that window (trapezoidal rule), not the angle of one step. Eq. 13
+// alone can hold mid-swing wherever Cm passes zero near one of its own extrema.
+struct TrimSettings {
+  bool band = false;  // false: eq. 13
+  int window = 500;
+  double rate_tol = 0.01, cm_tol = 1e-4;
+  double band_time = 10, band_deg = 0.2;
+};
+
 class TrimCriterion {
  public:
-  TrimCriterion(int window, double rate_tol, double cm_tol) : window_(window), rate_tol_(rate_tol), cm_tol_(cm_tol) {}
-  // Adds (t, Cm) of a step; true when eq. 13 holds.
-  bool add(double t, double cm) {
+  explicit TrimCriterion(const TrimSettings& s) : s_(s) {}
+  // Adds (t, Cm, alpha) of a step; true when the criterion holds.
+  bool add(double t, double cm, double alpha_deg) {
     history_.emplace_back(t, cm);
-    if (int(history_.size()) > window_ + 1) history_.pop_front();
-    if (int(history_.size()) <= window_) {
+    if (int(history_.size()) > s_.window + 1) history_.pop_front();
+    band_.emplace_back(t, alpha_deg);
+    while (band_.size() > 2 && t - band_[1].first >= s_.band_time) band_.pop_front();
+    update_band();
+    bool eq13 = false;
+    if (int(history_.size()) <= s_.window) {
       rate_ = NAN;
-      return false;
+    } else {
+      const auto& [t0, cm0] = history_.front();
+      rate_ = (cm - cm0) / (t - t0);
+      eq13 = std::abs(rate_) <= s_.rate_tol && std::abs(cm) <= s_.cm_tol;
     }
-    const auto& [t0, cm0] = history_.front();
-    rate_ = (cm - cm0) / (t - t0);
-    return std::abs(rate_) <= rate_tol_ && std::abs(cm) <= cm_tol_;
+    return s_.band ? (band_full_ && band_width_ <= s_.band_deg) : eq13;
   }
   double rate() const { return rate_; }  // the windowed dCm/dt (NaN until the window is full)
-  // The samples in the window (a checkpoint's), and back.
-  void samples(std::vector<double>& t, std::vector<double>& cm) const {
-    t.clear(), cm.clear();
+  // Over the last band_time (NaN until that much time has passed): max - min and mean of alpha.
+  double band_width_deg() const { return band_full_ ? band_width_ : NAN; }
+  double band_mean_deg() const { return band_full_ ? band_mean_ : NAN; }
+  const TrimSettings& settings() const { return s_; }
+  // The samples in the windows (a checkpoint's), and back.
+  void samples(std::vector<double>& t, std::vector<double>& cm, std::vector<double>& band_t,
+               std::vector<double>& band_alpha) const {
+    t.clear(), cm.clear(), band_t.clear(), band_alpha.clear();
     for (const auto& [ti, ci] : history_) t.push_back(ti), cm.push_back(ci);
+    for (const auto& [ti, ai] : band_) band_t.push_back(ti), band_alpha.push_back(ai);
   }
-  void restore(const std::vector<double>& t, const std::vector<double>& cm, double rate) {
-    history_.clear();
+  void restore(const std::vector<double>& t, const std::vector<double>& cm, double rate,
+               const std::vector<double>& band_t, const std::vector<double>& band_alpha) {
+    history_.clear(), band_.clear();
     for (size_t i = 0; i < t.size(); ++i) history_.emplace_back(t[i], cm[i]);
+    for (size_t i = 0; i < band_t.size() && i < band_alpha.size(); ++i) band_.emplace_back(band_t[i], band_alpha[i]);
     rate_ = rate;
+    update_band();
   }
 
  private:
-  int window_;
-  double rate_tol_, cm_tol_, rate_ = NAN;
-  std::deque<std::pair<double, double>> history_;
+  void update_band() {
+    band_full_ = band_.size() >= 2 && band_.back().first - band_.front().first >= s_.band_time;
+    if (band_.size() < 2) return;
+    double lo = band_.front().second, hi = lo, integral = 0;
+    for (size_t i = 1; i < band_.size(); ++i) {
+      lo = std::min(lo, band_[i].second), hi = std::max(hi, band_[i].second);
+      integral += 0.5 * (band_[i].second + band_[i - 1].second) * (band_[i].first - band_[i - 1].first);
+    }
+    band_width_ = hi - lo;
+    band_mean_ = integral / (band_.back().first - band_.front().first);
+  }
+  TrimSettings s_;
+  double rate_ = NAN, band_width_ = NAN, band_mean_ = NAN;
+  bool band_full_ = false;
+  std::deque<std::pair<double, double>> history_;  // (t, Cm) of the last window + 1 steps
+  std::deque<std::pair<double, double>> band_;     // (t, alpha) spanning at least band_time
 };
 
 }  // namespace ft::dynamics

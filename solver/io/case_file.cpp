@@ -189,6 +189,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];
+  c.steady.start_from = st["start_from"].is_null() ? "" : st["start_from"].get<std::string>();
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];
   c.dynamics.inertia = d["inertia"];
@@ -203,6 +204,9 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.trim_window = d["trim_window"];
   c.dynamics.trim_rate_tol = d["trim_rate_tol"];
   c.dynamics.trim_cm_tol = d["trim_cm_tol"];
+  c.dynamics.trim_criterion = d["trim_criterion"];
+  c.dynamics.trim_band_time = d["trim_band_time"];
+  c.dynamics.trim_band_deg = d["trim_band_deg"];
   c.dynamics.mesh_motion = d["mesh_motion"];
   c.dynamics.spring_model = d["spring_model"];
   c.dynamics.spring_iterations = d["spring_iterations"];

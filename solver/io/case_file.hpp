@@ -50,6 +50,7 @@ struct Case {
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;
+    std::string start_from;  // empty: solve the steady start
   } steady;
   struct Dynamics {
     std::string mode;
@@ -63,6 +64,8 @@ struct Case {
     std::string inner_solver;  // "lu_sgs" or "rk4"
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
+    std::string trim_criterion;  // "eq13" or "band"
+    double trim_band_time, trim_band_deg;
     std::string mesh_motion, spring_model;
     int spring_iterations, stiffness_interval;
     long max_steps, history_every, fields_every, checkpoint_every;

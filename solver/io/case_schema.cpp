@@ -150,6 +150,10 @@ std::vector<SchemaKey> build() {
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
               "Iterations after which a second-order steady run freezes its limiter (0: never)"),
       integer("steady.history_every", 10, 1, 1000000, "Iterations between history rows"),
+      optional_text("steady.start_from",
+                    "The steady_start.bin of an earlier run with the same geometry, mesh, flow and steady "
+                    "keys: its steady solution is taken instead of solving again (the same bits; a study "
+                    "of cases that share their start sets it); a missing file: solved here"),
 
       choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed"},
              "Body motion: fixed, free pitch oscillation, or prescribed pitching"),
@@ -177,6 +181,14 @@ std::vector<SchemaKey> build() {
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),
       num("dynamics.trim_cm_tol", 1e-4, 0, 1, "Bound on |Cm| (eq. 13)", kExclusive),
+      choice("dynamics.trim_criterion", "eq13", {"eq13", "band"},
+             "When a free run has trimmed: the note's eq. 13, or the settling band (alpha within "
+             "dynamics.trim_band_deg over the last dynamics.trim_band_time; the trim angle is then "
+             "alpha's time mean over that window; eq. 13 can hold mid-swing)"),
+      num("dynamics.trim_band_time", 10.0, 0, 1e6,
+          "Settling band: the window, at least one pitch period [D / U_ref]", kExclusive),
+      num("dynamics.trim_band_deg", 0.2, 0, 90, "Settling band: largest max - min of alpha in the window [deg]",
+          kExclusive),
       choice("dynamics.mesh_motion", "springs", {"springs", "rigid"},
              "Mesh motion: the body turns and the interior follows by springs, or the whole mesh turns"),
       choice("dynamics.spring_model", "note", {"note", "torsional", "linear"},

@@ -67,7 +67,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   dynamics::PitchState s = free ? dynamics::PitchState{0.0, 0.0} : prescribed(0.0);  // theta(0) = 0 in all modes
   double t = 0, motion_seconds = 0;
   flow::Loads l = loads(q, 0.0);
-  dynamics::TrimCriterion criterion(c.dynamics.trim_window, c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol);
+  dynamics::TrimCriterion criterion({c.dynamics.trim_criterion == "band", c.dynamics.trim_window,
+                                     c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol, c.dynamics.trim_band_time,
+                                     c.dynamics.trim_band_deg});
   UnsteadyResult out;
   if (c.dynamics.inner_limiter != "steady")
     residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
@@ -83,11 +85,13 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     wr.put("run.step", steps_done);
     wr.put("run.t", t);
     wr.put("run.pitch", s);
-    std::vector<double> ct, ccm;
-    criterion.samples(ct, ccm);
+    std::vector<double> ct, ccm, bt, ba;
+    criterion.samples(ct, ccm, bt, ba);
     wr.put("run.criterion_t", ct);
     wr.put("run.criterion_cm", ccm);
     wr.put("run.criterion_rate", criterion.rate());
+    wr.put("run.band_t", bt);
+    wr.put("run.band_alpha", ba);
     wr.put("run.counters", std::array<long, 3>{out.inner_iterations, long(out.inner_max), out.inner_not_converged});
     wr.put("run.max_gcl_residual", out.max_gcl_residual);
     wr.put("run.seconds", std::array<double, 4>{seconds_before + since(t_start), motion_seconds,
@@ -113,12 +117,16 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     rd.get("run.step", step);
     rd.get("run.t", t);
     rd.get("run.pitch", s);
-    std::vector<double> ct, ccm;
+    std::vector<double> ct, ccm, bt, ba;
     double rate = 0;
     rd.get("run.criterion_t", ct);
     rd.get("run.criterion_cm", ccm);
     rd.get("run.criterion_rate", rate);
-    criterion.restore(ct, ccm, rate);
+    rd.get("run.band_t", bt);
+    rd.get("run.band_alpha", ba);
+    criterion.restore(ct, ccm, rate, bt, ba);
+    out.band_width_deg = criterion.band_width_deg();
+    out.band_mean_deg = criterion.band_mean_deg();
     std::array<long, 3> counters{};
     rd.get("run.counters", counters);
     out.inner_iterations = counters[0], out.inner_max = int(counters[1]), out.inner_not_converged = counters[2];
@@ -164,16 +172,19 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     const auto t_loads = clock::now();
     l = loads(q, s.theta);
     out.dynamics_seconds += since(t_loads);
-    const bool met = free && criterion.add(t, l.cm);
+    out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
+    const bool met = free && criterion.add(t, l.cm, out.alpha_deg);
+    out.band_width_deg = criterion.band_width_deg();
+    out.band_mean_deg = criterion.band_mean_deg();
     out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
     out.steps = n + 1;
     out.t = t;
-    out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
     out.cm = l.cm;
     const bool fields_now = c.dynamics.fields_every > 0 && (n + 1) % c.dynamics.fields_every == 0;
     const auto t_out = clock::now();
     if (row && (n % c.dynamics.history_every == 0 || met || fields_now))
-      row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), met, ale.gcl_residual(), inner, drop});
+      row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), out.band_width_deg,
+           out.band_mean_deg, met, ale.gcl_residual(), inner, drop});
     out.output_seconds += since(t_out);
     return met;
   };

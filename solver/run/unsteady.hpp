@@ -1,6 +1,7 @@
 #pragma once
 // The time-accurate coupled run: the free oscillation of the note (the body pitches under its
-// aerodynamic moment and the artificial damping until eq. 13 says it has trimmed) or a prescribed
+// aerodynamic moment and the artificial damping until eq. 13, or the settling band, says it has
+// trimmed) or a prescribed
 // sinusoidal pitching theta(t) = A sin(omega t) (verification). The free stream stays at the
 // initial angle alpha_0; the body turns about the centre of gravity, alpha = alpha_0 + theta.
 //
@@ -15,6 +16,7 @@
 //   once to the step's end; see the loop in unsteady.cpp.
 // After each step every cell is checked: an inverted one stops the run naming the cell, its
 // position and the angle.
+#include <cmath>
 #include <csignal>
 #include <functional>
 #include <stdexcept>
@@ -30,6 +32,7 @@ struct UnsteadyRow {
   long step;
   double t, alpha_deg, omega, cm, ca, cn;
   double dcm_dt;  // eq. 13's windowed rate (NaN until the window is full)
+  double band_deg, band_mean_deg;  // alpha's max - min and mean over dynamics.trim_band_time (NaN before)
   bool criterion;
   double gcl_residual;
   int inner_iterations;  // dual time: pseudo-time iterations of the step (explicit: 1)
@@ -41,6 +44,7 @@ struct UnsteadyResult {
   long resumed_from = -1;  // the checkpoint's step, if resumed
   long steps = 0;
   double t = 0, alpha_deg = 0, cm = 0;
+  double band_width_deg = NAN, band_mean_deg = NAN;  // the last step's settling band (pitch.hpp)
   // The split of the wall time: the flow (residuals, updates), the mesh motion (springs, ALE
   // geometry and GCL), the dynamics (the moment of each level or stage, and the pitch update),
   // the output (history rows, fields, checkpoints). flow = wall - the others.
