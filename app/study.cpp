@@ -327,10 +327,16 @@ json run_study(const std::string& path, int parallel_override, const std::string
         << field(r, "steps") << "," << field(r, "physical_time") << "," << field(r, "wall_seconds") << "\n";
   std::cout << "\n" << std::left << std::setw(28) << "run" << std::setw(14) << "status" << std::setw(16) << "alpha_trim_deg"
             << std::setw(8) << "steps" << std::setw(10) << "time" << "wall s\n";
+  auto shown = [&](const json& r, const char* k, int digits) {  // the console table's numbers, rounded
+    if (!r.contains(k) || !r[k].is_number_float()) return field(r, k);
+    std::ostringstream v;
+    v << std::setprecision(digits) << r[k].get<double>();
+    return v.str();
+  };
   for (const auto& r : rows)
     std::cout << std::setw(28) << field(r, "run") << std::setw(14) << field(r, "status") << std::setw(16)
-              << field(r, "alpha_trim_deg") << std::setw(8) << field(r, "steps") << std::setw(10)
-              << field(r, "physical_time") << field(r, "wall_seconds") << "\n";
+              << shown(r, "alpha_trim_deg", 8) << std::setw(8) << field(r, "steps") << std::setw(10)
+              << shown(r, "physical_time", 5) << shown(r, "wall_seconds", 5) << "\n";
   std::cout << std::right;
   if (out.contains("trim_spread_deg"))
     std::cout << "trim angle: mean " << out["trim_mean_deg"].get<double>() << " deg, spread "

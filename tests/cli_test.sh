@@ -197,6 +197,14 @@ python3 "$src/verify/summarize.py" "$work/verify" >"$work/summary.txt" 2>&1; rc=
 if [ "$rc" = 1 ] && grep -q "of 5 checks passed" "$work/summary.txt"; then passes=$((passes + 1)); else
   fails=$((fails + 1)); echo "FAIL: verification summary (exit $rc, wanted 1)"; cat "$work/summary.txt"; fi
 
+# A study of cases that differ only in their dynamics: the second takes the first one's steady start.
+sed 's/"name": "base"/"name": "damped"/; s/"max_steps": 4,/"max_steps": 4, "damping": 0.05,/' "$work/study_base.json" >"$work/study_damped.json"
+echo "{ \"kind\": \"cases\", \"cases\": [\"$work/study_base.json\", \"$work/study_damped.json\"] }" >"$work/study_cases.json"
+"$exe" study "$work/study_cases.json" --out "$work/study_cases" >"$work/out" 2>&1  # (exit 1: the runs stop at max_steps)
+check "study of cases: two runs" test "$(grep -c '"status": "incomplete"' "$work/study_cases/study.json")" = 2
+check "study of cases: the steady start shared" grep -q '"start_from": ".*study_cases/base/steady_start.bin"' "$work/study_cases/damped/summary.json"
+check "study of cases: the same start" cmp "$work/study_cases/base/history.csv" "$work/study_cases/damped/history.csv"
+
 echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angle_deg\": [10] }" >"$work/study_typo.json"
 expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \
   "$exe" study "$work/study_typo.json" --out "$work/study_typo"
