@@ -126,7 +126,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
             << ") ...\n";
   const auto t0 = std::chrono::steady_clock::now();
-  double last_line_t = -1, last_line_cm = 0;  // for the progress line's estimate (|Cm| or the band)
+  double last_line_t = -1, last_line_value = 0;  // for the progress line's estimate (|Cm| or the band)
   long first_step = -1;  // the step before this process's first row (a resumed run starts later)
   // The series of volume fields: fields_<step>.vtu and fields.pvd, rewritten with each (so that
   // a run stopped on the way still has a valid series).
@@ -189,8 +189,8 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
         const double seconds_per_step = elapsed / double(r.step - first_step);
         const bool band = c.dynamics.trim_criterion == "band";
         const double v = band ? r.band_deg : std::abs(r.cm), target = band ? c.dynamics.trim_band_deg : c.dynamics.trim_cm_tol;
-        if (c.dynamics.mode == "free" && last_line_t >= 0 && r.t > last_line_t && v < last_line_cm) {
-          const double rate = std::log(last_line_cm / v) / (r.t - last_line_t);
+        if (c.dynamics.mode == "free" && last_line_t >= 0 && r.t > last_line_t && v < last_line_value) {
+          const double rate = std::log(last_line_value / v) / (r.t - last_line_t);
           const double t_left = std::log(std::max(1.0, v / target)) / rate;
           const double dt_step = r.t / double(r.step);
           std::ostringstream e;
@@ -198,7 +198,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
           estimate = e.str();
         }
         last_line_t = std::isnan(v) ? -1 : r.t;
-        last_line_cm = v;
+        last_line_value = v;
         std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
                   << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
                   << r.dcm_dt << "  band " << std::setw(10) << r.band_deg << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
