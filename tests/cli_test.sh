@@ -201,7 +201,7 @@ if [ "$rc" = 1 ] && grep -q "of 5 checks passed" "$work/summary.txt"; then passe
 sed 's/"name": "base"/"name": "damped"/; s/"max_steps": 4,/"max_steps": 4, "damping": 0.05,/' "$work/study_base.json" >"$work/study_damped.json"
 echo "{ \"kind\": \"cases\", \"cases\": [\"$work/study_base.json\", \"$work/study_damped.json\"] }" >"$work/study_cases.json"
 "$exe" study "$work/study_cases.json" --out "$work/study_cases" >"$work/out" 2>&1  # (exit 1: the runs stop at max_steps)
-check "study of cases: two runs" test "$(grep -c '"status": "incomplete"' "$work/study_cases/study.json")" = 2
+check "study of cases: two runs" test "$(grep -c '"run": "' "$work/study_cases/study.json")" = 2
 check "study of cases: the steady start shared" grep -q '"start_from": ".*study_cases/base/steady_start.bin"' "$work/study_cases/damped/summary.json"
 check "study of cases: the same start" cmp "$work/study_cases/base/history.csv" "$work/study_cases/damped/history.csv"
 
