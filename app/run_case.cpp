@@ -283,6 +283,13 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         run_motion(c, residual, moving, q, dir, s, true);
         throw Done{};
       }
+      // The steady start's fields and body surface (taken or solved).
+      auto write_start_fields = [&](const std::vector<int32_t>& fallback_steps) {
+        std::vector<double> p_wall;
+        residual.boundary_pressure(q, p_wall);
+        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps);
+        io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+      };
       const std::string fingerprint = steady_fingerprint(c, m.n_cells());
       const std::string& start = c.steady.start_from;
       if (!start.empty() && std::filesystem::exists(start)) {
@@ -294,10 +301,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         const std::filesystem::path history = std::filesystem::path(start).parent_path() / "history.csv";
         if (std::filesystem::exists(history))
           std::filesystem::copy_file(history, dir + "/history.csv", std::filesystem::copy_options::overwrite_existing);
-        std::vector<double> p_wall;
-        residual.boundary_pressure(q, p_wall);
-        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps);
-        io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+        write_start_fields(fallback_steps);
       } else {
         if (!start.empty())
           std::cout << "steady.start_from: " << start << " does not exist (yet): solving the steady start here\n";
@@ -313,10 +317,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                       << ")  vacuum fixes " << h.vacuum_cells
                       << "\n" << std::flush;
         });
-        std::vector<double> p_wall;
-        residual.boundary_pressure(q, p_wall);
-        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &r.fallback_steps);
-        io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+        write_start_fields(r.fallback_steps);
         s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
                        {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
                        {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
