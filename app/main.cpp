@@ -85,27 +85,26 @@ int cmd_run(const CaseArgs& a) {
       const auto& d = c.resolved["dynamics"];
       const bool known = before.is_object() && before.contains("dynamics") && before["dynamics"].is_object();
       const auto old_d = known ? before["dynamics"] : nlohmann::json::object();
-      // Tolerances of the criterion that decides (eq. 13's two, or the band's).
-      auto tols = [](const nlohmann::json& dd) {
-        return dd.value("trim_criterion", std::string("eq13")) == "band"
-                   ? std::vector<double>{dd.value("trim_band_deg", 0.0)}
-                   : std::vector<double>{dd.value("trim_rate_tol", 0.0), dd.value("trim_cm_tol", 0.0)};
+      // The old run's keys; one echoed before a key existed gets the key's default.
+      auto was = [&](const char* k) -> nlohmann::json {
+        return old_d.contains(k) ? old_d[k] : nlohmann::json::parse(ft::io::find_schema_key(std::string("dynamics.") + k)->default_value.dump());
       };
-      const bool same_windows =
-          known && old_d.value("trim_window", -1) == d["trim_window"].get<int>() &&
-          old_d.value("trim_criterion", std::string("eq13")) == d["trim_criterion"].get<std::string>() &&
-          old_d.value("trim_band_time", 10.0) == d["trim_band_time"].get<double>();
-      const std::vector<double> now = tols(d), was = known ? tols(old_d) : std::vector<double>{};
-      bool stricter = same_windows && now.size() == was.size(), strictly = false;
-      for (size_t i = 0; stricter && i < now.size(); ++i) {
-        stricter = now[i] <= was[i];
-        strictly = strictly || now[i] < was[i];
+      bool stricter = known && was("trim_window").get<int>() == d["trim_window"].get<int>() &&
+                      was("trim_criterion").get<std::string>() == d["trim_criterion"].get<std::string>() &&
+                      was("trim_band_time").get<double>() == d["trim_band_time"].get<double>();
+      bool strictly = false;  // the tolerances of the criterion that decides: eq. 13's two, or the band's
+      const std::vector<const char*> tolerances = d["trim_criterion"] == "band"
+                                                      ? std::vector<const char*>{"trim_band_deg"}
+                                                      : std::vector<const char*>{"trim_rate_tol", "trim_cm_tol"};
+      for (const char* k : tolerances) {
+        stricter = stricter && d[k].get<double>() <= was(k).get<double>();
+        strictly = strictly || d[k].get<double>() < was(k).get<double>();
       }
       stricter = stricter && strictly;
       if (!stricter) {
         std::cerr << "error: --resume: the run in " << dir << " met the trim criterion after "
                   << s.value("steps", 0L) << " steps; nothing to resume (only a stricter "
-                  << "dynamics.trim_rate_tol or trim_cm_tol with the same trim_window goes on)\n";
+                  << "trim_rate_tol or trim_cm_tol, or trim_band_deg, with the same criterion and windows goes on)\n";
         return 2;
       }
       std::cout << "the run met its trim criterion after " << s.value("steps", 0L)

@@ -151,6 +151,13 @@ band_trim=$(grep -o '"alpha_trim_deg": [-0-9.e]*' "$work/band/summary.json" | cu
 band_mean=$(grep -o '"alpha_band_mean_deg": [-0-9.e]*' "$work/band/summary.json" | cut -d' ' -f2)
 if [ -n "$band_trim" ] && [ "$band_trim" = "$band_mean" ]; then passes=$((passes + 1)); else
   fails=$((fails + 1)); echo "FAIL: band: trim '$band_trim' is not the window's mean '$band_mean'"; fi
+# A run at trim by the band goes on only for a narrower band (the same criterion and windows).
+band_steps=$(grep -o '"steps": [0-9]*' "$work/band/summary.json" | tail -n 1 | cut -d' ' -f2)
+sed 's/"trim_band_deg": 90,/"trim_band_deg": 45,/' "$work/band.json" >"$work/band_narrower.json"
+check "resume at trim with a narrower band" "$exe" run "$work/band_narrower.json" --out "$work/band" --resume
+check "narrower band: one step more" grep -q "\"steps\": $((band_steps + 1))" "$work/band/summary.json"
+sed 's/"trim_band_deg": 90,/"trim_band_deg": 60,/' "$work/band.json" >"$work/band_looser.json"
+expect_error "resume at trim with a looser band" 2 'only a stricter' "$exe" run "$work/band_looser.json" --out "$work/band" --resume
 
 # A shared steady start (steady.start_from): the same motion, bit for bit, as solving it again;
 # the start of another case is refused, naming the keys that differ.

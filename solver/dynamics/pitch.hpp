@@ -77,7 +77,6 @@ class TrimCriterion {
   // Over the last band_time (NaN until that much time has passed): max - min and mean of alpha.
   double band_width_deg() const { return band_full_ ? band_width_ : NAN; }
   double band_mean_deg() const { return band_full_ ? band_mean_ : NAN; }
-  const TrimSettings& settings() const { return s_; }
   // The samples in the windows (a checkpoint's), and back.
   void samples(std::vector<double>& t, std::vector<double>& cm, std::vector<double>& band_t,
                std::vector<double>& band_alpha) const {
