@@ -149,6 +149,43 @@ TEST(Residual, ReconstructionFadesWhereTheInternalEnergyVanishes) {
   }
 }
 
+TEST(Residual, DensityFadeGivesFirstOrderInTheNearVacuumOnly) {
+  // A linear density field at the free-stream velocity and pressure, scaled: at the free stream's
+  // density the density fade (0.02 rho_inf) leaves the second-order residual as it is, at a
+  // hundredth of it (below the fade's lower bound in every cell) it gives the first-order
+  // residual; without the fade that field is second order (the negative control).
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig c1 = far_field_everywhere(flow::FluxScheme::VanLeer, 0.0), c2 = c1, c3 = c1;
+  c2.order = c3.order = 2;
+  c3.density_fade = 0.02;
+  flow::Residual r1(m, c1), r2(m, c2), r3(m, c3);
+  auto field = [&](double scale) {
+    std::vector<flow::State> q(size_t(m.n_cells()));
+    for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+      flow::Primitive w = c1.free_stream.primitive();
+      w.rho = scale * (1.0 + 0.3 * m.cell_centroid[c].x());
+      q[c] = c1.gas.conserved(w);
+    }
+    return q;
+  };
+  std::vector<flow::State> a(size_t(m.n_cells())), b(a.size()), f(a.size());
+  auto largest_difference = [&](const std::vector<flow::State>& x, const std::vector<flow::State>& y) {
+    double d = 0;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c)
+      for (int k = 0; k < 5; ++k) d = std::max(d, std::abs(x[c][k] - y[c][k]));
+    return d;
+  };
+  const auto dense = field(1.0), thin = field(0.01);
+  r2.evaluate(dense, {}, b);
+  r3.evaluate(dense, {}, f);
+  EXPECT_EQ(largest_difference(b, f), 0.0);
+  r1.evaluate(thin, {}, a);
+  r2.evaluate(thin, {}, b);
+  r3.evaluate(thin, {}, f);
+  EXPECT_GT(largest_difference(a, b), 1e-7);
+  EXPECT_LT(largest_difference(a, f), 1e-14);
+}
+
 TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {
   const double d = 0.3;  // the unlimited increment
   // eps = 0: a linear field on a regular mesh (neighbour difference 2 d) is not limited, d against d

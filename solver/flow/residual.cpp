@@ -22,7 +22,7 @@ int32_t wall_tag(const FlowConfig& c) {
 
 Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
     : mesh_(mesh), config_(std::move(config)), q_inf_(config_.free_stream.state()),
-      eps_inf_(internal_energy_fraction(config_.gas, to_primitive(config_.gas, q_inf_))),
+      eps_inf_(internal_energy_fraction(config_.gas, to_primitive(config_.gas, q_inf_))), rho_inf_(q_inf_[0]),
       face_flux_(size_t(mesh.n_faces())), owner_local_(size_t(mesh.n_faces())),
       neighbour_local_(size_t(mesh.n_faces()), -1), nodal_(mesh, wall_tag(config_)) {
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
@@ -85,7 +85,12 @@ void Residual::prepare(const std::vector<State>& q) {
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     cell_w_[c] = to_primitive(config_.gas, q[c]);
     const double e = internal_energy_fraction(config_.gas, cell_w_[c]) / eps_inf_;
-    fade_[c] = e >= kFadeFull ? 1.0 : e <= kFadeZero ? 0.0 : (e - kFadeZero) / (kFadeFull - kFadeZero);
+    double fade = e >= kFadeFull ? 1.0 : e <= kFadeZero ? 0.0 : (e - kFadeZero) / (kFadeFull - kFadeZero);
+    if (config_.density_fade > 0.0) {
+      const double rho = cell_w_[c][0] / rho_inf_, lo = config_.density_fade, hi = kDensityFadeSpan * lo;
+      fade = std::min(fade, rho >= hi ? 1.0 : rho <= lo ? 0.0 : (rho - lo) / (hi - lo));
+    }
+    fade_[c] = fade;
   }
   nodal_.evaluate(cell_w_, node_w_);
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];

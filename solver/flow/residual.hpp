@@ -39,6 +39,12 @@ enum class BoundaryKind { SlipWall, FarField, Exact };
 // Mach 6.0 and is complete at Mach 9.7.
 inline constexpr double kFadeFull = 0.5;
 inline constexpr double kFadeZero = 0.2;
+// A second indicator, the density against the free stream's (FlowConfig::density_fade), catches
+// the other failure of the near vacuum: a cell of almost no mass beside denser ones reconstructs
+// face densities many times its own, its outflow drains it at constant pressure, and its total
+// enthalpy grows without bound (fine capsule at 22.6 deg: 681 cells above 4 H_inf, the largest
+// 5e5 H_inf at density 2e-7, before the flow breaks down; in a steady inviscid flow H = H_inf).
+inline constexpr double kDensityFadeSpan = 2.5;
 
 struct FlowConfig {
   Gas gas;
@@ -50,6 +56,9 @@ struct FlowConfig {
   int order = 1;         // 1: cell values on faces; 2: reconstruction of eqs. (8)-(9)
   Limiter limiter = Limiter::Minmod;  // eqs. (10)-(12), or Venkatakrishnan's (reconstruction.hpp)
   double limiter_k = 5.0;             // Venkatakrishnan's K: eps^2 = (K h)^3 s^2
+  // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
+  // kDensityFadeSpan times that, linearly between; 0 switches it off.
+  double density_fade = 0.0;
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
   // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
@@ -124,6 +133,7 @@ class Residual {
   FlowConfig config_;
   State q_inf_;
   double eps_inf_;  // the free stream's internal-energy fraction
+  double rho_inf_;  // the free stream's density
   std::vector<State> face_flux_;  // F . S of each face, out of its owner
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;

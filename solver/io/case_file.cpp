@@ -180,6 +180,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.order = f["order"];
   c.flow.limiter = f["limiter"];
   c.flow.limiter_k = f["limiter_k"];
+  c.flow.density_fade = f["density_fade"];
   c.flow.cfl = f["cfl"];
   const J& st = r["steady"];
   c.steady.max_iterations = st["max_iterations"];

@@ -39,6 +39,7 @@ struct Case {
     double mach, gamma, alpha_deg;
     std::string reference_velocity, flux, limiter;
     double limiter_k;
+    double density_fade;
     int order;
     double cfl;
   } flow;

@@ -18,6 +18,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.order = c.flow.order;
   cfg.limiter = flow::limiter_from_name(c.flow.limiter);
   cfg.limiter_k = c.flow.limiter_k;
+  cfg.density_fade = c.flow.density_fade;
   return cfg;
 }
 
