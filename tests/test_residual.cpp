@@ -186,6 +186,37 @@ TEST(Residual, DensityFadeGivesFirstOrderInTheNearVacuumOnly) {
   EXPECT_LT(largest_difference(a, f), 1e-14);
 }
 
+TEST(Limiter, CellScopeKeepsTheCellsAheadOfAJumpFromExpanding) {
+  // The free stream at Mach 4 along x carries a density jump (1 to 4 at x = 0.5, the pressure
+  // uniform: a contact). One small forward-Euler step from it: with the limiter scoped to the
+  // cell (Barth & Jespersen's bound by all neighbours) no cell ahead of the jump falls below the
+  // upstream density; limited face by face (eqs. 10-12, the negative control) the cells next to
+  // the jump keep their increment towards it, their outflow grows and they expand.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig face = far_field_everywhere(flow::FluxScheme::VanLeer, 0.0), cell = face;
+  face.order = cell.order = 2;
+  face.limiter = cell.limiter = flow::Limiter::Minmod;
+  cell.cell_limiter = true;
+  std::vector<flow::State> q(size_t(m.n_cells()));
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    flow::Primitive w = face.free_stream.primitive();
+    if (m.cell_centroid[c].x() > 0.5) w.rho = 4.0;
+    q[c] = face.gas.conserved(w);
+  }
+  auto lowest_density_ahead = [&](const flow::FlowConfig& config) {
+    flow::Residual r(m, config);
+    std::vector<flow::State> res(q.size());
+    r.evaluate(q, {}, res);
+    const double dt = 0.01;  // CFL about 0.1 on the 6^3 box
+    double lowest = 1e300;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c)
+      if (m.cell_centroid[c].x() < 0.5) lowest = std::min(lowest, q[c][0] - dt * res[c][0] / m.volume[c]);
+    return lowest;
+  };
+  EXPECT_GT(lowest_density_ahead(cell), 1.0 - 1e-12);
+  EXPECT_LT(lowest_density_ahead(face), 1.0 - 1e-3);
+}
+
 TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {
   const double d = 0.3;  // the unlimited increment
   // eps = 0: a linear field on a regular mesh (neighbour difference 2 d) is not limited, d against d

@@ -76,6 +76,7 @@ void Residual::set_order(int order) {
   if (order == 2) {
     cell_w_.resize(size_t(mesh_.n_cells()));
     fade_.resize(size_t(mesh_.n_cells()));
+    if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells()));
     node_w_.resize(size_t(mesh_.n_nodes()));
   }
 }
@@ -94,6 +95,39 @@ void Residual::prepare(const std::vector<State>& q) {
   }
   nodal_.evaluate(cell_w_, node_w_);
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
+  if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) limit_cells();
+}
+
+double Residual::increment(mesh::Index c, int k, int v) const {
+  const auto& t = mesh_.cell_nodes[c];
+  return ((node_w_[t[(k + 1) & 3]][v] + node_w_[t[(k + 2) & 3]][v] + node_w_[t[(k + 3) & 3]][v]) / 3.0 -
+          node_w_[t[k]][v]) / 4.0;  // eq. (9)
+}
+
+void Residual::limit_cells() {
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+    const PrimitiveArray& wc = cell_w_[c];
+    PrimitiveArray lo = wc, hi = wc;
+    for (int k = 0; k < 4; ++k) {
+      const mesh::Index f = mesh_.cell_faces[c][k];
+      const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
+      const PrimitiveArray w = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
+      for (int v = 0; v < 5; ++v) lo[v] = std::min(lo[v], w[v]), hi[v] = std::max(hi[v], w[v]);
+    }
+    PrimitiveArray phi{1, 1, 1, 1, 1};
+    for (int k = 0; k < 4; ++k)
+      for (int v = 0; v < 5; ++v) {
+        const double delta = increment(c, k, v);
+        if (delta == 0.0) continue;
+        const double bound = (delta > 0.0 ? hi[v] : lo[v]) - wc[v];
+        const double limited = config_.limiter == Limiter::Minmod
+                                   ? minmod(delta, bound)
+                                   : venkatakrishnan(delta, bound, eps_scale2_[v] * mesh_.volume[c]);
+        phi[v] = std::min(phi[v], limited / delta);
+      }
+    cell_phi_[c] = phi;
+  }
 }
 
 void Residual::freeze_limiter() {
@@ -119,7 +153,8 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
     } else if (freeze_state_ == Freeze::Frozen) {
       out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta;
     } else {
-      const double limited = config_.limiter == Limiter::Minmod
+      const double limited = config_.cell_limiter ? cell_phi_[c][v] * delta
+                             : config_.limiter == Limiter::Minmod
                                  ? minmod(delta, w_other[v] - wc[v])  // eqs. (10)-(12)
                                  : venkatakrishnan(delta, w_other[v] - wc[v], eps_scale2_[v] * mesh_.volume[c]);
       out[v] = wc[v] + fade * limited;

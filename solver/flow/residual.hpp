@@ -59,6 +59,15 @@ struct FlowConfig {
   // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
   // kDensityFadeSpan times that, linearly between; 0 switches it off.
   double density_fade = 0.0;
+  // Limiter scope: false, each face's increment against the neighbour across it (eqs. 10-12);
+  // true, one factor per cell and variable, the smallest of its faces' with each face bounded by
+  // the range of all the cell's neighbours (Barth & Jespersen, AIAA 89-0366; Venkatakrishnan's
+  // original form). Face-wise limiting is not local-extremum diminishing: a cell ahead of a shock
+  // (uniform upstream) keeps its full increment towards the shock while its upstream faces are
+  // clipped to first order, so its outflow grows and it expands (capsule at Mach 4: hundreds of
+  // cells ahead of the bow shock at Mach 6-15 and a fifth of the free stream's pressure). With
+  // the cell's factor the upstream bound (no neighbour below it) stops both.
+  bool cell_limiter = false;
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
   // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
@@ -140,6 +149,10 @@ class Residual {
   std::vector<PrimitiveArray> cell_w_, node_w_;
   std::array<double, 5> eps_scale2_{};  // Venkatakrishnan: K^3 s_v^2 (times the volume: eps^2)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
+  std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor
+  // The unlimited increment of eq. (9) of cell c on its local face k.
+  double increment(mesh::Index c, int k, int v) const;
+  void limit_cells();  // cell_phi_ from cell_w_ and node_w_
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
   enum : char { kSecondOrder = 0, kHeld = 1, kFallback = 2 };

@@ -137,6 +137,10 @@ std::vector<SchemaKey> build() {
              "fixed angle then settles; minmod's switching keeps it oscillating)"),
       num("flow.limiter_k", 5.0, 0, 1e3,
           "Venkatakrishnan's K: differences below about (K h)^1.5 times the free-stream value are not limited"),
+      choice("flow.limiter_scope", "face", {"face", "cell"},
+             "Where the limiter bounds the increments: each face against its neighbour (the note's "
+             "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "
+             "neighbours' range (Barth & Jespersen; Venkatakrishnan's original form)"),
       num("flow.density_fade", 0.0, 0, 1,
           "Reconstruction faded to first order where the density is below this fraction of the "
           "free stream's (full second order above 2.5 times it; 0: off): the near vacuum behind a "

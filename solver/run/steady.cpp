@@ -19,6 +19,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.limiter = flow::limiter_from_name(c.flow.limiter);
   cfg.limiter_k = c.flow.limiter_k;
   cfg.density_fade = c.flow.density_fade;
+  cfg.cell_limiter = c.flow.limiter_scope == "cell";
   return cfg;
 }
 
