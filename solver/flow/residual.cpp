@@ -138,16 +138,11 @@ void Residual::freeze_limiter() {
 
 PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
                                     int side) const {
-  const auto& t = mesh_.cell_nodes[c];
   const PrimitiveArray& wc = cell_w_[c];
-  const PrimitiveArray& w4 = node_w_[t[k]];
-  const PrimitiveArray& w1 = node_w_[t[(k + 1) & 3]];
-  const PrimitiveArray& w2 = node_w_[t[(k + 2) & 3]];
-  const PrimitiveArray& w3 = node_w_[t[(k + 3) & 3]];
   const double fade = fade_[c];
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
-    const double delta = ((w1[v] + w2[v] + w3[v]) / 3.0 - w4[v]) / 4.0;  // eq. (9)
+    const double delta = increment(c, k, v);
     if (config_.limiter == Limiter::None) {
       out[v] = wc[v] + fade * delta;
     } else if (freeze_state_ == Freeze::Frozen) {
