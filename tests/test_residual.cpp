@@ -26,6 +26,14 @@ flow::FlowConfig far_field_everywhere(flow::FluxScheme scheme, double alpha) {
   return c;
 }
 
+// The largest difference of any component between two residuals (or states).
+double largest_difference(const std::vector<flow::State>& x, const std::vector<flow::State>& y) {
+  double d = 0;
+  for (size_t c = 0; c < x.size(); ++c)
+    for (int k = 0; k < 5; ++k) d = std::max(d, std::abs(x[c][k] - y[c][k]));
+  return d;
+}
+
 double max_rel_deviation(const std::vector<flow::State>& q, const flow::State& ref) {
   double worst = 0;
   for (const auto& s : q)
@@ -139,9 +147,7 @@ TEST(Residual, ReconstructionFadesWhereTheInternalEnergyVanishes) {
     const auto q = field(factor);
     r1.evaluate(q, {}, a);
     r2.evaluate(q, {}, b);
-    double diff = 0;
-    for (mesh::Index c = 0; c < m.n_cells(); ++c)
-      for (int k = 0; k < 5; ++k) diff = std::max(diff, std::abs(a[c][k] - b[c][k]));
+    const double diff = largest_difference(a, b);
     if (factor == 1.0)
       EXPECT_GT(diff, 1e-4);
     else
@@ -169,12 +175,6 @@ TEST(Residual, DensityFadeGivesFirstOrderInTheNearVacuumOnly) {
     return q;
   };
   std::vector<flow::State> a(size_t(m.n_cells())), b(a.size()), f(a.size());
-  auto largest_difference = [&](const std::vector<flow::State>& x, const std::vector<flow::State>& y) {
-    double d = 0;
-    for (mesh::Index c = 0; c < m.n_cells(); ++c)
-      for (int k = 0; k < 5; ++k) d = std::max(d, std::abs(x[c][k] - y[c][k]));
-    return d;
-  };
   const auto dense = field(1.0), thin = field(0.01);
   r2.evaluate(dense, {}, b);
   r3.evaluate(dense, {}, f);

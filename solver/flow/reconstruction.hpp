@@ -29,6 +29,10 @@
 // minmod switch is not differentiable; its kinks make the steady iterations wander and the
 // time-accurate flow at a fixed angle oscillate about its steady state (a limit cycle of
 // about +-1e-4 in Cm on the coarse capsule), which no smooth limiter does.
+// Both limiters bound each face by the neighbour across it (the note's form). FlowConfig::
+// cell_limiter instead takes one factor per cell and variable, the smallest its four faces need
+// against the range of all its neighbours (Barth & Jespersen, AIAA 89-0366): face-wise limiting
+// lets a cell ahead of a shock expand (flow/residual.hpp).
 // Primitive variables are reconstructed, and a face whose reconstructed density or pressure is
 // not positive falls back to first order (counted).
 #include <stdexcept>
