@@ -4,11 +4,13 @@
 //   the force-measuring method: steady Cm at the free run's trim rounded to the degree and one
 //     degree either side of it, the zero of Cm by linear interpolation between the bracketing pair.
 // Required: free (springs) within 0.1 deg of the static trim, and within 0.05 deg of the rigid
-// mode. The free runs are the note case 3's (cases/note_case3.json: Venkatakrishnan's limiter,
-// LU-SGS pseudo-time iterations, dt 0.2, the settling band: alpha within 0.1 deg over 20 time
-// units, the trim angle its mean there; eq. 13 stops runs mid-swing). (The five note cases'
+// mode. The free runs are the note case 3's, read from cases/note_case3.json (Venkatakrishnan's
+// limiter cell by cell, the density fade, LU-SGS pseudo-time iterations, dt 0.2, the settling
+// band: alpha within 0.1 deg over 20 time units, the trim angle its mean there; eq. 13 stops runs
+// mid-swing), with the level, the mesh motion and max_steps 1000 set here. (The five note cases'
 // agreement is the five-case study's spread.)
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -23,15 +25,18 @@ namespace ft::verify {
 nlohmann::ordered_json consistency(const Options& opt) {
   const std::string level = opt.level.empty() ? "medium" : opt.level;
   const double tol_static = 0.1, tol_rigid = 0.05;
+  // The note's case 3 as the case file has it (one place for its settings), on this level, with
+  // the motion named and no output.
+  const std::string case_path = validation_case("note_case3.json");
+  std::ifstream case_in(case_path);
+  if (!case_in) throw io::CaseError(case_path + ": cannot read the note's case 3");
+  const nlohmann::json note_case3 = nlohmann::json::parse(case_in);
   auto make_case = [&](const std::string& motion) {
-    return io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
-        "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "limiter": "venkatakrishnan"},
-        "steady": {"max_iterations": 4000},
-        "dynamics": {"mode": "free", "damping": 0.03, "inertia": 0.1, "time_step": 0.2, "inner_iterations": 30,
-                     "inner_solver": "lu_sgs", "inner_cfl": 3, "inner_limiter": "live",
-                     "trim_criterion": "band", "trim_band_time": 20, "trim_band_deg": 0.1,
-                     "mesh_motion": ")" + motion + R"(", "checkpoint_every": 0, "fields_every": 0, "max_steps": 1000}})",
-                          "consistency (" + level + " capsule, " + motion + ")");
+    nlohmann::json j = note_case3;
+    j.merge_patch({{"name", "consistency_" + motion},
+                   {"mesh", {{"level", level}}},
+                   {"dynamics", {{"mesh_motion", motion}, {"checkpoint_every", 0}, {"fields_every", 0}, {"max_steps", 1000}}}});
+    return io::parse_case(j.dump(), case_path + " (consistency, " + level + " capsule, " + motion + ")");
   };
   const io::Case c = make_case("springs");
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
