@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "flow/total_enthalpy.hpp"
 #include "io/checkpoint.hpp"
 #include "io/vtu_fields.hpp"
 #include "run/steady.hpp"
@@ -62,6 +63,21 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
                    {"p_over_p_inf", w.p / fs.pressure()}, {"mach", mach}});
   }
   out["fallback_cells_most"] = top;
+}
+
+// The total enthalpy's deviation from the free stream's (flow/total_enthalpy.hpp): printed and
+// kept in the summary, with where it is worst.
+nlohmann::ordered_json total_enthalpy_summary(const mesh::TetMesh& m, const std::vector<flow::State>& q,
+                                              const flow::FreeStream& fs) {
+  const flow::TotalEnthalpyDeviation d = flow::total_enthalpy_deviation(m, q, fs);
+  const auto& x = m.cell_centroid[d.worst_cell];
+  std::cout << "  total enthalpy H/H_inf " << d.min_ratio << " to " << d.max_ratio << "; "
+            << d.cells_off_10_percent << " cells off by more than 10 %, " << d.cells_off_100_percent
+            << " by more than 100 %; worst in cell " << d.worst_cell << " at (" << x.x() << ", " << x.y() << ", "
+            << x.z() << ")\n";
+  return {{"min_ratio", d.min_ratio}, {"max_ratio", d.max_ratio},
+          {"cells_off_10_percent", d.cells_off_10_percent}, {"cells_off_100_percent", d.cells_off_100_percent},
+          {"worst_cell", d.worst_cell}, {"worst_cell_x", {x.x(), x.y(), x.z()}}};
 }
 
 // The steady start kept for runs of the same mesh and flow (steady.start_from): what it depends
@@ -240,6 +256,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
       s["status"] = "interrupted";
       s["reason"] = "stopped by a signal after step " + std::to_string(u.steps) + "; continue with --resume";
     }
+    s["motion"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
     io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
     if (c.dynamics.fields_every > 0 && u.steps % c.dynamics.fields_every != 0) write_series(u.steps, u.t);
     std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (flow " << u.flow_seconds
@@ -331,6 +348,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
         save_steady_start(dir + "/steady_start.bin", fingerprint, q, residual, s["steady"], r.fallback_steps);
       }
+      s["steady"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
       const bool capped = s["steady"]["stopped_by"] == "max_iterations";
       s["status"] = capped ? "incomplete" : "complete";
       if (capped) s["reason"] = "not converged in steady.max_iterations";

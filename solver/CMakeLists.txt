@@ -12,6 +12,7 @@ add_library(ft_core
   flow/residual.cpp
   flow/reconstruction.cpp
   flow/loads.cpp
+  flow/total_enthalpy.cpp
   time/runge_kutta.cpp
   time/dual_time.cpp
   time/lu_sgs.cpp

@@ -4,6 +4,7 @@
 
 #include "flow/loads.hpp"
 #include "flow/residual.hpp"
+#include "flow/total_enthalpy.hpp"
 #include "mesh/box_mesh.hpp"
 #include "time/runge_kutta.hpp"
 
@@ -239,4 +240,29 @@ TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {
   EXPECT_NEAR(mm.first, 1.0, 1e-6);
   EXPECT_NEAR(mm.second, 0.0, 1e-6);
   EXPECT_NEAR(vk.first, vk.second, 1e-4);
+}
+
+TEST(TotalEnthalpy, IsTheFreeStreamsInAUniformStreamAndFindsTheCellThatIsNot) {
+  const mesh::TetMesh m = perturbed_box();
+  const flow::FreeStream fs = far_field_everywhere(flow::FluxScheme::VanLeer, 15.0).free_stream;
+  std::vector<flow::State> q(size_t(m.n_cells()), fs.state());
+  flow::TotalEnthalpyDeviation d = flow::total_enthalpy_deviation(m, q, fs);
+  EXPECT_NEAR(d.max_ratio, 1.0, 1e-14);
+  EXPECT_NEAR(d.min_ratio, 1.0, 1e-14);
+  EXPECT_EQ(d.cells_off_10_percent, 0);
+  // A hot cell of a hundredth of the density at the free stream's pressure and velocity: H is
+  // (gamma p / (gamma - 1) / rho + |u|^2 / 2), far above H_inf; a cooler one a little below.
+  const mesh::Index hot = m.n_cells() / 3, cool = m.n_cells() / 2;
+  flow::Primitive w = fs.primitive();
+  w.rho = 0.01;
+  q[size_t(hot)] = fs.gas.conserved(w);
+  w.rho = 1.2;
+  q[size_t(cool)] = fs.gas.conserved(w);
+  d = flow::total_enthalpy_deviation(m, q, fs);
+  EXPECT_EQ(d.worst_cell, hot);
+  EXPECT_GT(d.max_ratio, 10.0);
+  EXPECT_LT(d.min_ratio, 1.0);
+  EXPECT_GT(d.min_ratio, 0.9);
+  EXPECT_EQ(d.cells_off_100_percent, 1);
+  EXPECT_EQ(d.cells_off_10_percent, 1);  // the cool cell is off by less than 10 %
 }
