@@ -81,6 +81,34 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
     std::cout << "  speed-up on 2 threads " << out["speedup_2t"].get<double>()
               << (identical ? ", residuals identical bit for bit" : ", residuals DIFFER") << "\n";
   }
+  // The limiter's variants on the same state, at the most threads: the default (minmod face by
+  // face, eqs. 10-12), Venkatakrishnan's face by face, and the note cases' (Venkatakrishnan's one
+  // factor per cell, Residual::limit_cells, with the density fade 0.02).
+  struct Variant {
+    const char* name;
+    flow::Limiter limiter;
+    bool cell;
+    double fade;
+  };
+  const Variant variants[] = {{"minmod_face", flow::Limiter::Minmod, false, 0.0},
+                              {"venkatakrishnan_face", flow::Limiter::Venkatakrishnan, false, 0.0},
+                              {"venkatakrishnan_cell_fade", flow::Limiter::Venkatakrishnan, true, 0.02}};
+  std::cout << "  residual by limiter (" << max_threads << " thread(s)):";
+  for (const Variant& v : variants) {
+    flow::FlowConfig vc = cfg;
+    vc.order = 2;
+    vc.limiter = v.limiter;
+    vc.cell_limiter = v.cell;
+    vc.density_fade = v.fade;
+    flow::Residual rv(m, vc);
+    rv.evaluate(q, {}, r);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) rv.evaluate(q, {}, r);
+    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / repeats / nc;
+    out[std::string("ns_per_cell_residual_") + v.name] = ns;
+    std::cout << " " << v.name << " " << ns << " ns/cell;";
+  }
+  std::cout << "\n";
   out["non_physical_updates"] = non_physical;
   std::cout << "  memory " << out["bytes_per_cell"].get<double>() << " bytes per cell; "
             << non_physical << " non-physical updates in the timed stages\n";
