@@ -405,8 +405,7 @@ json check_of(const std::string& log, const json& j) {
 // The free-oscillation trims a verification folder holds, each with its label and mesh size.
 std::vector<std::pair<std::string, double>> free_trims(const std::map<std::string, json>& results) {
   std::vector<std::pair<std::string, double>> t;
-  if (results.count("consistency") && at(at(results.at("consistency"), "free_springs"), "criterion_met") == true &&
-      at(results.at("consistency")["free_springs"], "alpha_trim_deg").is_number())
+  if (results.count("consistency") && at(at(results.at("consistency"), "free_springs"), "alpha_trim_deg").is_number())
     t.push_back({"free oscillation (consistency, " + value_text(results.at("consistency")["cells"]) + " cells)",
                  results.at("consistency")["free_springs"]["alpha_trim_deg"].get<double>()});
   for (const auto& [log, j] : results)

@@ -239,8 +239,18 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     s["motion"]["alpha_band_deg"] = number_or_null(u.band_width_deg);
     s["motion"]["alpha_band_mean_deg"] = number_or_null(u.band_mean_deg);
     s["motion"]["band_time"] = c.dynamics.trim_band_time;
+    // The limit cycle over the last dynamics.limit_cycle_periods periods (NaN: not that many yet).
+    const bool cycling = u.stopped_by == "limit_cycle";
+    if (!std::isnan(u.cycle_mean_deg))
+      s["motion"]["limit_cycle"] = {{"stationary", cycling}, {"mean_deg", u.cycle_mean_deg},
+                                    {"amplitude_deg", u.cycle_amplitude_deg}, {"period", u.cycle_period},
+                                    {"periods", c.dynamics.limit_cycle_periods}};
     s["criterion_met"] = met;
-    s["alpha_trim_deg"] = met ? nlohmann::ordered_json(band ? u.band_mean_deg : u.alpha_deg) : nlohmann::ordered_json(nullptr);
+    // At a stationary limit cycle the trim angle is the cycle's time mean (criterion_met stays
+    // false: the band or eq. 13 did not hold).
+    s["alpha_trim_deg"] = met       ? nlohmann::ordered_json(band ? u.band_mean_deg : u.alpha_deg)
+                          : cycling ? nlohmann::ordered_json(u.cycle_mean_deg)
+                                    : nlohmann::ordered_json(nullptr);
     s["steps"] = u.steps;
     s["physical_time"] = u.t;
     s["wall_seconds"] = u.wall_seconds;
@@ -248,7 +258,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     if (u.resumed_from >= 0) s["motion"]["resumed_from_step"] = u.resumed_from;
     s.erase("reason");
     s["status"] = "complete";
-    if (c.dynamics.mode == "free" && !met) {
+    if (c.dynamics.mode == "free" && !met && !cycling) {
       s["status"] = "incomplete";
       s["reason"] = std::string(band ? "settling band" : "trim criterion (eq. 13)") + " not met in dynamics.max_steps";
     }
@@ -265,6 +275,10 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     if (c.dynamics.time_integration == "dual_time")
       std::cout << "; " << u.inner_iterations << " pseudo-time iterations, at most " << u.inner_max << " in a step";
     std::cout << "): alpha " << u.alpha_deg << " deg, Cm " << u.cm << (met ? " (trim criterion met)" : "");
+    if (cycling)
+      std::cout << "; stationary limit cycle: alpha " << u.cycle_mean_deg << " deg on average over the last "
+                << c.dynamics.limit_cycle_periods << " periods of " << u.cycle_period << " time units, amplitude "
+                << u.cycle_amplitude_deg << " deg";
     if (!std::isnan(u.band_mean_deg))
       std::cout << "; over the last " << c.dynamics.trim_band_time << " time units alpha " << u.band_mean_deg
                 << " deg on average, band " << u.band_width_deg << " deg";

@@ -281,10 +281,15 @@ json run_study(const std::string& path, int parallel_override, const std::string
       for (const char* k : {"status", "alpha_trim_deg", "criterion_met", "steps", "physical_time", "wall_seconds", "cells"})
         if (s.contains(k)) row[k] = s[k];
       if (s.contains("motion") && s["motion"].contains("final_alpha_deg")) row["final_alpha_deg"] = s["motion"]["final_alpha_deg"];
+      if (s.contains("motion") && s["motion"].contains("stopped_by")) row["stopped_by"] = s["motion"]["stopped_by"];
+      if (row.value("stopped_by", "") == "limit_cycle")
+        row["limit_cycle_amplitude_deg"] = s["motion"]["limit_cycle"]["amplitude_deg"];
     } else {
       row["status"] = "not run";
     }
-    const bool met = row.contains("criterion_met") && row["criterion_met"] == true && row["alpha_trim_deg"].is_number();
+    // A run at a stationary limit cycle has its trim angle too: the cycle's mean.
+    const bool met = row.contains("alpha_trim_deg") && row["alpha_trim_deg"].is_number() &&
+                     ((row.contains("criterion_met") && row["criterion_met"] == true) || row.value("stopped_by", "") == "limit_cycle");
     all_met = all_met && met;
     if (met) trims.push_back(row["alpha_trim_deg"]);
     rows.push_back(row);
@@ -319,11 +324,13 @@ json run_study(const std::string& path, int parallel_override, const std::string
   out["status"] = stopped ? "interrupted" : all_met ? "complete" : "incomplete";
   std::ofstream(dir + "/study.json") << out.dump(2) << "\n";
   std::ofstream csv(dir + "/study.csv");
-  csv << "run,initial_alpha_deg,level,cells,status,criterion_met,alpha_trim_deg,steps,physical_time,wall_seconds\n";
+  csv << "run,initial_alpha_deg,level,cells,status,criterion_met,stopped_by,alpha_trim_deg,limit_cycle_amplitude_deg,steps,"
+         "physical_time,wall_seconds\n";
   auto field = [](const json& r, const char* k) { return r.contains(k) ? (r[k].is_string() ? r[k].get<std::string>() : r[k].dump()) : std::string(); };
   for (const auto& r : rows)
     csv << field(r, "run") << "," << field(r, "initial_alpha_deg") << "," << field(r, "level") << "," << field(r, "cells") << ","
-        << field(r, "status") << "," << field(r, "criterion_met") << "," << field(r, "alpha_trim_deg") << ","
+        << field(r, "status") << "," << field(r, "criterion_met") << "," << field(r, "stopped_by") << ","
+        << field(r, "alpha_trim_deg") << "," << field(r, "limit_cycle_amplitude_deg") << ","
         << field(r, "steps") << "," << field(r, "physical_time") << "," << field(r, "wall_seconds") << "\n";
   std::cout << "\n" << std::left << std::setw(28) << "run" << std::setw(14) << "status" << std::setw(16) << "alpha_trim_deg"
             << std::setw(8) << "steps" << std::setw(10) << "time" << "wall s\n";
@@ -334,7 +341,8 @@ json run_study(const std::string& path, int parallel_override, const std::string
     return v.str();
   };
   for (const auto& r : rows)
-    std::cout << std::setw(28) << field(r, "run") << std::setw(14) << field(r, "status") << std::setw(16)
+    std::cout << std::setw(28) << field(r, "run") << std::setw(14)
+              << (field(r, "stopped_by") == "limit_cycle" ? "limit cycle" : field(r, "status")) << std::setw(16)
               << shown(r, "alpha_trim_deg", 8) << std::setw(8) << field(r, "steps") << std::setw(10)
               << shown(r, "physical_time", 5) << shown(r, "wall_seconds", 5) << "\n";
   std::cout << std::right;

@@ -16,6 +16,7 @@
 #include "motion/spring_analogy.hpp"
 #include "time/dual_time.hpp"
 #include "time/runge_kutta.hpp"
+#include "dynamics/limit_cycle.hpp"
 #include "dynamics/pitch.hpp"
 
 using namespace ft;
@@ -267,6 +268,46 @@ TEST(Motion, SettlingBandStopsOnTheMeanNotMidSwing) {
   ASSERT_FALSE(std::isnan(t_eq13));
   EXPECT_LT(t_eq13, t_band - 10.0);
   EXPECT_GT(std::abs(alpha(t_eq13) - 20.0), 0.1);
+}
+
+// A stationary limit cycle (note case 1 on the medium mesh: alpha 23.83 +- 0.28 deg, period
+// 12.4) is found after four periods, its mean the cycle's centre to the sampling's accuracy
+// (an anharmonic part shifts the mean, not the centre of the extremes: the mean is what is asked
+// for); a decaying oscillation of the same period (the negative control) is never stationary; a
+// restored detector continues exactly.
+TEST(Motion, LimitCycleIsFoundWhereItIsStationaryOnly) {
+  const double w = 2 * M_PI / 12.4, dt = 0.2;
+  auto run = [&](double lambda, double* t_found, dynamics::LimitCycle& lc, dynamics::LimitCycle* restored_at_300) {
+    std::unique_ptr<dynamics::LimitCycle> copy;
+    for (int n = 1; n <= 1500; ++n) {
+      const double t = n * dt, e = std::exp(-lambda * t);
+      const double alpha = 23.83 + 0.28 * e * std::cos(w * t) + 0.05 * e * std::cos(2 * w * t);
+      const double omega = -0.28 * e * (w * std::sin(w * t) + lambda * std::cos(w * t)) -
+                           0.05 * e * (2 * w * std::sin(2 * w * t) + lambda * std::cos(2 * w * t));
+      const bool found = lc.add(t, alpha, omega * M_PI / 180);
+      if (copy) {
+        EXPECT_EQ(copy->add(t, alpha, omega * M_PI / 180), found);
+      }
+      if (found && std::isnan(*t_found)) *t_found = t;
+      if (n == 300 && restored_at_300) {
+        copy = std::make_unique<dynamics::LimitCycle>(dynamics::LimitCycleSettings{});
+        copy->restore(lc.samples());
+      }
+    }
+    if (copy && restored_at_300) *restored_at_300 = *copy;
+  };
+  dynamics::LimitCycle cycle({}), decaying({}), restored({});
+  double t_cycle = NAN, t_decaying = NAN;
+  run(0.0, &t_cycle, cycle, &restored);
+  run(0.02, &t_decaying, decaying, nullptr);
+  ASSERT_FALSE(std::isnan(t_cycle));
+  EXPECT_LT(t_cycle, 5.5 * 12.4);  // four periods and the first turning point
+  EXPECT_NEAR(cycle.mean_deg(), 23.83, 2e-3);
+  EXPECT_NEAR(cycle.period(), 12.4, 0.05);
+  EXPECT_GT(cycle.amplitude_deg(), 0.2);
+  EXPECT_TRUE(std::isnan(t_decaying));  // 2 % a time unit: a quarter of the swing goes per period
+  EXPECT_EQ(restored.mean_deg(), cycle.mean_deg());
+  EXPECT_EQ(restored.amplitude_deg(), cycle.amplitude_deg());
 }
 
 TEST(Motion, SpringsFollowTheBodyAndKeepTheMeshValid) {

@@ -61,17 +61,21 @@ nlohmann::ordered_json consistency(const Options& opt) {
       q = q_start;
     }
     const run::UnsteadyResult u = run::run_unsteady(residual, m, q, cm, nullptr);
-    const bool met = u.stopped_by == "criterion";
+    // Settled in the band, or at a stationary limit cycle (its mean; dynamics/limit_cycle.hpp).
+    const bool cycling = u.stopped_by == "limit_cycle", met = u.stopped_by == "criterion" || cycling;
     met_all = met_all && met;
     if (k == 0) springs_final_alpha = u.alpha_deg;
-    trim[k++] = u.band_mean_deg;  // (NaN if the band never held)
-    std::cout << "  free, " << motion << ": alpha " << std::setprecision(8) << u.band_mean_deg << std::setprecision(6)
-              << " deg on average over the last 20 D/U (band " << u.band_width_deg << " deg) at t = " << u.t << " ("
+    trim[k++] = cycling ? u.cycle_mean_deg : u.band_mean_deg;  // (NaN if neither held)
+    std::cout << "  free, " << motion << ": alpha " << std::setprecision(8) << trim[k - 1] << std::setprecision(6)
+              << (cycling ? " deg on average over the limit cycle's last periods (amplitude " + std::to_string(u.cycle_amplitude_deg) + " deg)"
+                          : " deg on average over the last 20 D/U (band " + std::to_string(u.band_width_deg) + " deg)")
+              << " at t = " << u.t << " ("
               << u.steps << " steps, " << u.stopped_by << ", " << u.wall_seconds << " s; alpha there " << u.alpha_deg
               << ")\n" << std::flush;
     auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
-    out["free_" + motion] = {{"alpha_trim_deg", number(u.band_mean_deg)}, {"alpha_band_deg", number(u.band_width_deg)},
-                             {"final_alpha_deg", u.alpha_deg}, {"criterion_met", met}, {"steps", u.steps},
+    out["free_" + motion] = {{"alpha_trim_deg", number(trim[k - 1])}, {"alpha_band_deg", number(u.band_width_deg)},
+                             {"stopped_by", u.stopped_by}, {"limit_cycle_amplitude_deg", number(u.cycle_amplitude_deg)},
+                             {"final_alpha_deg", u.alpha_deg}, {"criterion_met", u.stopped_by == "criterion"}, {"settled", met}, {"steps", u.steps},
                              {"physical_time", u.t}, {"wall_seconds", u.wall_seconds}};
   }
   // The force-measuring method around the free run's trim.

@@ -209,6 +209,9 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.trim_criterion = d["trim_criterion"];
   c.dynamics.trim_band_time = d["trim_band_time"];
   c.dynamics.trim_band_deg = d["trim_band_deg"];
+  c.dynamics.limit_cycle_periods = d["limit_cycle_periods"];
+  c.dynamics.limit_cycle_amplitude_tol = d["limit_cycle_amplitude_tol"];
+  c.dynamics.limit_cycle_mean_tol_deg = d["limit_cycle_mean_tol_deg"];
   c.dynamics.mesh_motion = d["mesh_motion"];
   c.dynamics.spring_model = d["spring_model"];
   c.dynamics.spring_iterations = d["spring_iterations"];

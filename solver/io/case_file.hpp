@@ -67,6 +67,8 @@ struct Case {
     double trim_rate_tol, trim_cm_tol;
     std::string trim_criterion;  // "eq13" or "band"
     double trim_band_time, trim_band_deg;
+    int limit_cycle_periods;  // 0: no limit-cycle stop
+    double limit_cycle_amplitude_tol, limit_cycle_mean_tol_deg;
     std::string mesh_motion, spring_model;
     int spring_iterations, stiffness_interval;
     long max_steps, history_every, fields_every, checkpoint_every;

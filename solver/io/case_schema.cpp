@@ -197,6 +197,14 @@ std::vector<SchemaKey> build() {
           "Settling band: the window, at least one pitch period [D / U_ref]", kExclusive),
       num("dynamics.trim_band_deg", 0.2, 0, 90, "Settling band: largest max - min of alpha in the window [deg]",
           kExclusive),
+      integer("dynamics.limit_cycle_periods", 4, 0, 1000,
+              "A free run also stops at a stationary limit cycle (dynamics/limit_cycle.hpp): this many "
+              "full periods of alpha with half swings and period means as steady as the two keys below; "
+              "alpha_trim_deg is then the cycle's time mean (0: never)"),
+      num("dynamics.limit_cycle_amplitude_tol", 0.1, 0, 1,
+          "Limit cycle: largest spread of the half swings, relative to their mean", kExclusive),
+      num("dynamics.limit_cycle_mean_tol_deg", 0.02, 0, 90,
+          "Limit cycle: largest spread of the means of alpha over each period [deg]", kExclusive),
       choice("dynamics.mesh_motion", "springs", {"springs", "rigid"},
              "Mesh motion: the body turns and the interior follows by springs, or the whole mesh turns"),
       choice("dynamics.spring_model", "note", {"note", "torsional", "linear"},

@@ -7,6 +7,7 @@
 
 #include "io/checkpoint.hpp"
 
+#include "dynamics/limit_cycle.hpp"
 #include "dynamics/pitch.hpp"
 #include "flow/loads.hpp"
 #include "motion/ale_geometry.hpp"
@@ -70,6 +71,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   dynamics::TrimCriterion criterion({c.dynamics.trim_criterion == "band", c.dynamics.trim_window,
                                      c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol, c.dynamics.trim_band_time,
                                      c.dynamics.trim_band_deg});
+  dynamics::LimitCycle cycle({c.dynamics.limit_cycle_periods, c.dynamics.limit_cycle_amplitude_tol,
+                              c.dynamics.limit_cycle_mean_tol_deg});
   UnsteadyResult out;
   if (c.dynamics.inner_limiter != "steady")
     residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
@@ -92,6 +95,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     wr.put("run.criterion_rate", criterion.rate());
     wr.put("run.band_t", bt);
     wr.put("run.band_alpha", ba);
+    wr.put("run.limit_cycle", cycle.samples());
     wr.put("run.counters", std::array<long, 3>{out.inner_iterations, long(out.inner_max), out.inner_not_converged});
     wr.put("run.max_gcl_residual", out.max_gcl_residual);
     wr.put("run.seconds", std::array<double, 4>{seconds_before + since(t_start), motion_seconds,
@@ -125,6 +129,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     rd.get("run.band_t", bt);
     rd.get("run.band_alpha", ba);
     criterion.restore(ct, ccm, rate, bt, ba);
+    std::vector<double> lc;
+    rd.get("run.limit_cycle", lc);
+    cycle.restore(lc);
     out.band_width_deg = criterion.band_width_deg();
     out.band_mean_deg = criterion.band_mean_deg();
     std::array<long, 3> counters{};
@@ -158,8 +165,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     return stop;
   };
 
-  // After step n (the mesh and q at the new level): the cell check, loads, eq. 13, the row.
-  // True when the criterion is met.
+  // After step n (the mesh and q at the new level): the cell check, loads, eq. 13 (or the band)
+  // and the limit cycle, the row. What stops the run ("criterion", "limit_cycle"), or nullptr.
   auto finish_step = [&](long n, int inner, double drop) {
     for (mesh::Index k = 0; k < m.n_cells(); ++k)
       if (!(m.volume[k] > 0)) {
@@ -174,6 +181,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     out.dynamics_seconds += since(t_loads);
     out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
     const bool met = free && criterion.add(t, l.cm, out.alpha_deg);
+    const bool cycling = free && cycle.add(t, out.alpha_deg, s.omega) && !met;
+    out.cycle_mean_deg = cycle.mean_deg(), out.cycle_amplitude_deg = cycle.amplitude_deg(), out.cycle_period = cycle.period();
     out.band_width_deg = criterion.band_width_deg();
     out.band_mean_deg = criterion.band_mean_deg();
     out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
@@ -186,7 +195,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), out.band_width_deg,
            out.band_mean_deg, met, ale.gcl_residual(), inner, drop});
     out.output_seconds += since(t_out);
-    return met;
+    return met ? "criterion" : cycling ? "limit_cycle" : nullptr;
   };
 
   if (c.dynamics.time_integration == "dual_time") {
@@ -233,8 +242,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       cm_prev = l.cm;
       s = next;
       t += dt_phys;
-      if (finish_step(n, it, std::log10(dual.first_residual() / dual.last_residual()))) {
-        out.stopped_by = "criterion";
+      if (const char* why = finish_step(n, it, std::log10(dual.first_residual() / dual.last_residual()))) {
+        out.stopped_by = why;
         break;
       }
       if (after_step(n + 1, save)) break;
@@ -275,8 +284,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
       rk.step(q, dt, n);
       s = stage;  // the last stage (c = 1) is the new level
       t += dt[0];
-      if (finish_step(n, 1, 0.0)) {
-        out.stopped_by = "criterion";
+      if (const char* why = finish_step(n, 1, 0.0)) {
+        out.stopped_by = why;
         break;
       }
       if (after_step(n + 1, save)) break;

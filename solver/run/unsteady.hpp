@@ -40,11 +40,14 @@ struct UnsteadyRow {
 };
 
 struct UnsteadyResult {
-  std::string stopped_by;  // "criterion", "max_steps", "interrupted"
+  std::string stopped_by;  // "criterion", "limit_cycle", "max_steps", "interrupted"
   long resumed_from = -1;  // the checkpoint's step, if resumed
   long steps = 0;
   double t = 0, alpha_deg = 0, cm = 0;
   double band_width_deg = NAN, band_mean_deg = NAN;  // the last step's settling band (pitch.hpp)
+  // Over the last dynamics.limit_cycle_periods periods (dynamics/limit_cycle.hpp; NaN before):
+  // alpha's time mean, the mean half swing, the mean period.
+  double cycle_mean_deg = NAN, cycle_amplitude_deg = NAN, cycle_period = NAN;
   // The split of the wall time: the flow (residuals, updates), the mesh motion (springs, ALE
   // geometry and GCL), the dynamics (the moment of each level or stage, and the pitch update),
   // the output (history rows, fields, checkpoints). flow = wall - the others.
