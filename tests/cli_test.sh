@@ -120,6 +120,10 @@ sed 's/"mode": "free"/"mode": "free", "time_integration": "explicit"/' "$work/ck
 "$exe" run "$work/ck_explicit.json" --out "$work/ck_a" --resume >"$work/out" 2>&1; rc=$?
 if [ "$rc" = 3 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: resume of another scheme: exit $rc, wanted 3"; fi
 check "checkpoint mismatch named" grep -q "a checkpoint of a 'dual_time free springs' run" "$work/ck_a/summary.json"
+sed 's/"mode": "free"/"mode": "free", "rigid_core_radius": 0.5/' "$work/ck.json" >"$work/ck_core.json"
+"$exe" run "$work/ck_core.json" --out "$work/ck_a" --resume >"$work/out" 2>&1; rc=$?
+if [ "$rc" = 3 ]; then passes=$((passes + 1)); else fails=$((fails + 1)); echo "FAIL: resume with another rigid core: exit $rc, wanted 3"; fi
+check "checkpoint mismatch names the core" grep -q "this case is 'dual_time free springs, rigid core 0.5'" "$work/ck_a/summary.json"
 expect_error "resume without a run" 2 'nothing to resume' "$exe" run "$work/ck.json" --out "$work/none" --resume
 # A run that met the trim criterion (tolerances so wide that it does at once) is not resumed.
 cat >"$work/met.json" <<JSON

@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "io/checkpoint.hpp"
@@ -77,7 +78,14 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     residual.unfreeze_limiter();  // a steady start may have frozen it; the shocks move now
 
   // Checkpoints: the run's own state, then the scheme's (`scheme`), then the caller's.
-  const std::string kind = c.dynamics.time_integration + " " + c.dynamics.mode + " " + c.dynamics.mesh_motion;
+  // The rigid core's radius is part of it: a resume with another one would join two different meshes'
+  // motions in one history.
+  std::string kind = c.dynamics.time_integration + " " + c.dynamics.mode + " " + c.dynamics.mesh_motion;
+  if (!rigid && c.dynamics.rigid_core_radius > 0) {
+    std::ostringstream r;
+    r << std::setprecision(17) << c.dynamics.rigid_core_radius;
+    kind += ", rigid core " + r.str();
+  }
   double seconds_before = 0;  // wall and motion seconds of the runs before a resume
   auto write_checkpoint = [&](long steps_done, const std::function<void(io::CheckpointWriter&)>& scheme) {
     if (checkpoints.path.empty()) return;
