@@ -10,6 +10,7 @@ add_executable(unit_tests
   test_taylor_maccoll.cpp
   test_grid_convergence.cpp
   test_sweep_angles.cpp
+  test_steady.cpp
 )
 target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")

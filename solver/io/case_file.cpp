@@ -191,6 +191,8 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];
+  c.steady.solver = st["solver"];
+  c.steady.cfl = st["cfl"];
   c.steady.start_from = st["start_from"].is_null() ? "" : st["start_from"].get<std::string>();
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];

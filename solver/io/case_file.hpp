@@ -51,6 +51,8 @@ struct Case {
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;
+    std::string solver;  // "rk4" or "lu_sgs"
+    double cfl;          // 0: flow.cfl for rk4, 10 for lu_sgs
     std::string start_from;  // empty: solve the steady start
   } steady;
   struct Dynamics {

@@ -157,6 +157,11 @@ std::vector<SchemaKey> build() {
               "A second-order steady run starts with this many first-order iterations"),
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
               "Iterations after which a second-order steady run freezes its limiter (0: never)"),
+      choice("steady.solver", "rk4", {"rk4", "lu_sgs"},
+             "Steady iterations: the four-stage scheme with local steps (the note's), or matrix-free "
+             "LU-SGS with larger local steps (the same converged state; the motion's start in fewer "
+             "iterations)"),
+      num("steady.cfl", 0.0, 0, 1e6, "CFL number of the steady iterations (0: flow.cfl for rk4, 10 for lu_sgs)"),
       integer("steady.history_every", 10, 1, 1000000, "Iterations between history rows"),
       optional_text("steady.start_from",
                     "The steady_start.bin of an earlier run with the same geometry, mesh, flow and steady "

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <array>
 #include <deque>
+#include <optional>
 
+#include "time/lu_sgs.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::run {
@@ -42,6 +44,21 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   const auto& fs = residual.config().free_stream;
   timestep::RungeKutta4 rk(residual);
   std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
+  // LU-SGS (time/lu_sgs.hpp) with no physical term: R* = R, the diagonal V / dtau + 1/2 sum lambda.
+  const bool lu_sgs = c.steady.solver == "lu_sgs";
+  std::optional<timestep::LuSgs> lu;
+  std::vector<flow::State> r_lu, dq;
+  std::vector<int32_t> lu_fallback_steps;
+  const timestep::LuSgs::VacuumFix vacuum_fix = [&rk](const flow::State& before, flow::State& after) {
+    return rk.near_vacuum(before) && rk.fix_vacuum(after);
+  };
+  if (lu_sgs) {
+    lu.emplace(residual);
+    r_lu.resize(q.size());
+    dq.resize(q.size());
+    lu_fallback_steps.assign(q.size(), 0);
+  }
+  const double cfl = c.steady.cfl > 0 ? c.steady.cfl : (lu_sgs ? 10.0 : c.flow.cfl);
   std::deque<double> cm_window;
   SteadyResult out;
   double r_first = 0;
@@ -51,9 +68,29 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (it == c.steady.first_order_iterations) residual.set_order(order);
     if (order == 2 && c.steady.freeze_limiter_after > 0 && it == c.steady.freeze_limiter_after)
       residual.freeze_limiter();
-    timestep::time_steps(residual, q, c.flow.cfl, true, lambda, dt);
-    rk.step(q, dt, it, /*local_steps=*/true);
-    const double r = rms_density_residual(m, rk.first_stage_residual());
+    long fallback_cells = 0, vacuum_cells = 0;
+    double r = 0;
+    if (lu_sgs) {
+      residual.evaluate(q, {}, r_lu);
+      r = rms_density_residual(m, r_lu);
+      lu->solve(q, r_lu, {}, m.volume, 0.0, cfl, dq);
+      lu->apply(q, dq, it, vacuum_fix);
+      // Cells the update had to cut back are held at first order from now on, as in a dual-time
+      // step, but not for the first-order start's transient, which is first order anyway.
+      const auto& troubled = lu->troubled_cells();
+      if (!troubled.empty() && residual.config().order == order) {
+        residual.set_fallback_cells(troubled, q);
+        residual.end_fallback_step();
+        for (mesh::Index k : troubled) ++lu_fallback_steps[size_t(k)];
+      }
+      fallback_cells = long(troubled.size());
+    } else {
+      timestep::time_steps(residual, q, cfl, true, lambda, dt);
+      rk.step(q, dt, it, /*local_steps=*/true);
+      r = rms_density_residual(m, rk.first_stage_residual());
+      fallback_cells = rk.fallback_cells();
+      vacuum_cells = rk.vacuum_cells();
+    }
     if (it == 0) r_first = r;
     residual.boundary_pressure(q, p_wall);
     out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
@@ -64,10 +101,10 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     const auto [lo, hi] = std::minmax_element(cm_window.begin(), cm_window.end());
     const bool in_band = long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm, residual.first_order_cells(),
-                         rk.fallback_cells(), rk.vacuum_cells()};
-    out.total_fallback_cells += rk.fallback_cells();
-    out.total_vacuum_cells += rk.vacuum_cells();
-    if (rk.fallback_cells() + rk.vacuum_cells() > 0) out.last_fallback_iteration = it + 1;
+                         fallback_cells, vacuum_cells};
+    out.total_fallback_cells += fallback_cells;
+    out.total_vacuum_cells += vacuum_cells;
+    if (fallback_cells + vacuum_cells > 0) out.last_fallback_iteration = it + 1;
     const bool second_order_now = residual.config().order == order;
     const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
     const bool last_by_cm = second_order_now && in_band;
@@ -80,7 +117,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   }
   if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
   residual.set_order(order);  // a run that ended in its first-order start leaves the case's order
-  out.fallback_steps = rk.fallback_steps();
+  out.fallback_steps = lu_sgs ? lu_fallback_steps : rk.fallback_steps();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
