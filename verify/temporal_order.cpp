@@ -8,7 +8,9 @@
 // The spatial scheme is first order here: its fluxes are smooth, so each step's system converges
 // as far as asked, while the minmod limiter's switching stalls the pseudo-time iterations at two
 // to three orders, and that error would swamp the differences of the finer steps. The time
-// scheme under test is the same for either spatial order.
+// scheme under test is the same for either spatial order, and for either pseudo-time solver:
+// the steady start and each step's iterations are LU-SGS's, as in the note cases (the
+// four-stage scheme's, until session 13, gave the same orders to 4 digits at 2.7 times the cost).
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -29,9 +31,10 @@ nlohmann::ordered_json temporal_order(const Options& opt) {
   const double dt0 = 0.0125 * double(1L << (runs - 1)), t_end = 8 * dt0, required = 1.9;
   io::Case c = io::parse_case(R"({"mesh": {"level": ")" + level + R"("},
       "flow": {"reference_velocity": "freestream", "alpha_deg": 15.0, "order": 1},
-      "steady": {"max_iterations": 3000, "residual_orders": 6},
+      "steady": {"solver": "lu_sgs", "max_iterations": 3000, "residual_orders": 6},
       "dynamics": {"mode": "prescribed", "mesh_motion": "rigid", "prescribed_shape": "smooth_start", "prescribed_amplitude_deg": 2.0,
-                   "prescribed_omega": 3.141592653589793, "inner_iterations": 300, "inner_orders": 5,
+                   "prescribed_omega": 3.141592653589793, "inner_solver": "lu_sgs", "inner_cfl": 100,
+                   "inner_iterations": 300, "inner_orders": 5,
                    "checkpoint_every": 0, "fields_every": 0}})",
                               "temporal-order (" + level + " capsule)");
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
