@@ -107,6 +107,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["boundary_faces_off_mesher_surface"] = timings.boundary_faces_off_surface;
   s["mesher_refine_seconds"] = timings.refine_seconds;
   s["mesher_optimise_seconds"] = timings.optimise_seconds;
+  if (!timings.cache_file.empty()) s["mesh_cache_file"] = timings.cache_file;
   s[c.mesh.file.empty() ? "mesher_seconds" : "read_seconds"] = mesh_seconds;
   s["build_seconds"] = build_seconds;
   s["seconds"] = seconds_since(t0);
@@ -124,8 +125,12 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
               << "  body vertices within " << fit.max_vertex_error << " D of the surface; body area "
               << fit.surface_area << " (exact " << exact.body_area << "), fluid volume "
               << fluid_volume << " (exact " << exact_fluid_volume << ")\n"
-              << "  " << s["seconds"].get<double>() << " s (mesher " << timings.refine_seconds << " + "
-              << timings.optimise_seconds << " s optimisation), peak memory " << peak_rss_mib()
+              << "  " << s["seconds"].get<double>() << " s (";
+    if (timings.cache_file.empty())
+      std::cout << "mesher " << timings.refine_seconds << " + " << timings.optimise_seconds << " s optimisation";
+    else
+      std::cout << "read from the mesh cache " << timings.cache_file;
+    std::cout << "), peak memory " << peak_rss_mib()
               << " MiB\n  wrote " << ftm << ", " << vtu << "\n";
   }
   return step;

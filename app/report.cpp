@@ -397,7 +397,13 @@ json check_of(const std::string& log, const json& j) {
     }
   } else if (j.contains("table")) {  // a sweep
     c["passed"] = j.value("all_converged", false);
-    set("every angle converged", at(j, "alpha_trim_deg"));
+    if (at(j, "alpha_trim_deg").is_number() || !j["table"].is_array()) {
+      set("every angle converged", at(j, "alpha_trim_deg"));
+    } else {  // no sign change (e.g. one angle): the angles' Cm
+      json cms = json::array();
+      for (const auto& row : j["table"]) cms.push_back(at(row, "cm"));
+      set("every angle converged (measured: Cm)", cms);
+    }
   } else set("-", json());
   return c;
 }

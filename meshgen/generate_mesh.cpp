@@ -2,10 +2,58 @@
 // does not depend on the CGAL library (which depends on ft_geometry).
 #include "case_geometry.hpp"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/native_mesh.hpp"
+
 namespace ft::meshgen {
 
+// With FREETRIM_MESH_CACHE set to a folder (verify/run_all.sh sets a fresh one for each call), a
+// mesh is made once per geometry and mesh keys and kept there as the mesher returned it
+// (mesh_<hash>.ftm, with the keys and the mesher's figures beside it in mesh_<hash>.json); the
+// next request reads it: the same bits, as the mesher is deterministic, without its seconds.
 mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings) {
-  return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
+  const char* cache = std::getenv("FREETRIM_MESH_CACHE");
+  if (cache == nullptr || *cache == '\0')
+    return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
+  const std::string key = nlohmann::ordered_json{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}}.dump();
+  std::ostringstream stem;
+  stem << cache << "/mesh_" << std::hex << std::hash<std::string>{}(key);
+  const std::string ftm = stem.str() + ".ftm", sidecar = stem.str() + ".json";
+  std::ifstream in(sidecar);
+  if (in) {
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (!j.is_discarded() && j.value("key", "") == key && std::filesystem::exists(ftm)) {
+      if (timings) {
+        *timings = MesherTimings{};
+        timings->boundary_faces_off_surface = j.value("boundary_faces_off_surface", size_t(0));
+        timings->cache_file = ftm;
+      }
+      return io::read_native_mesh(ftm);
+    }
+  }
+  MesherTimings t;
+  mesh::RawMesh raw = mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), &t);
+  std::filesystem::create_directories(cache);
+  // Written under temporary names and renamed, so that a process beside this one (a study's
+  // members) reads a whole file or none.
+  const std::string tmp = stem.str() + ".tmp" + std::to_string(::getpid());
+  io::write_native_mesh(tmp + ".ftm", raw);
+  std::filesystem::rename(tmp + ".ftm", ftm);
+  {
+    std::ofstream out(tmp + ".json");
+    out << nlohmann::json{{"key", key}, {"boundary_faces_off_surface", t.boundary_faces_off_surface}}.dump() << "\n";
+  }
+  std::filesystem::rename(tmp + ".json", sidecar);
+  if (timings) *timings = t;
+  return raw;
 }
 
 io::Case reference_capsule_case(const std::string& level) {

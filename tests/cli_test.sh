@@ -51,6 +51,12 @@ done
 check "mesh coarse (2)" "$exe" mesh "$case" --out "$work/b"
 check "same mesh bit for bit across processes" cmp "$work/a/mesh.ftm" "$work/b/mesh.ftm"
 check "echoed case" grep -q '"reference_velocity": "freestream"' "$work/a/case.json"
+# The mesh cache (FREETRIM_MESH_CACHE, set by verify/run_all.sh): made once, then read, the same bits.
+check "mesh cache: first call meshes" env FREETRIM_MESH_CACHE="$work/cache" "$exe" mesh "$case" --out "$work/c1"
+check "mesh cache: second call reads" env FREETRIM_MESH_CACHE="$work/cache" "$exe" mesh "$case" --out "$work/c2"
+check "mesh cache: said so" grep -q '"mesh_cache_file"' "$work/c2/mesh_summary.json"
+check "mesh cache: not on the first call" bash -c "! grep -q mesh_cache_file '$work/c1/mesh_summary.json'"
+check "mesh cache: same mesh bit for bit" cmp "$work/a/mesh.ftm" "$work/c2/mesh.ftm"
 
 for f in mesh.vtu mesh.ftm; do
   printf '{ "flow": { "reference_velocity": "freestream" }, "mesh": { "file": "%s" } }\n' "$work/a/$f" >"$work/import.json"

@@ -17,6 +17,10 @@ mkdir -p "$out"
 # are recomputed, as they are short.
 rm -f "$out"/*.log "$out"/*.err "$out/summary.json" "$out/profile.json" "$out/index.html"
 [ "$profile" = quick ] && rm -rf "$out/five_cases" "$out/initial_angles" "$out/robustness"
+# Each mesh is made once in a call (meshgen/generate_mesh.cpp): the steps and the studies' members
+# read it from here, the same bits (a fresh folder each call, so a changed mesher is not skipped).
+rm -rf "$out/mesh_cache"
+export FREETRIM_MESH_CACHE="$out/mesh_cache"
 cd "$src"
 steps=()
 t_start=$(date +%s%N)
@@ -57,7 +61,7 @@ note cases, the initial-angle and mesh-sensitivity studies run to trim; the robu
   step initial_angles    "$exe" study cases/study_initial_angles.json --out "$out/initial_angles" --json
 else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
-(3 % bound), the robustness sweep at 20 and 40 deg (at 0 deg the coarse mesh's flow does not settle: see the README), moving-mesh checks over 100 steps (their GCL residual is \
+(3 % bound), the robustness check at 40 deg, the hardest start (at 0 deg the coarse mesh's flow does not settle: see the README), moving-mesh checks over 100 steps (their GCL residual is \
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
 time steps each from a 200-iteration start (no trim angles: those, the sphere, the consistency check and \
 the mesh study are in the full profile)."
@@ -66,7 +70,7 @@ the mesh study are in the full profile)."
   step cone15            "$exe" verify cone15 --level coarse --json
   step cone20            "$exe" verify cone20 --level coarse --json
   step bench             "$exe" bench --level coarse --repeats 2 --json
-  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 20:20:40 --impulsive --json --out "$out/robustness"
+  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 40:1:40 --impulsive --json --out "$out/robustness"
   step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
   step deformation_limit "$exe" verify deformation-limit --level coarse --json
   step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
