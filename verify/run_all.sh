@@ -56,9 +56,11 @@ note cases, the initial-angle and mesh-sensitivity studies run to trim; the robu
   step deformation_limit "$exe" verify deformation-limit --json
   step temporal_order    "$exe" verify temporal-order --json
   step consistency       "$exe" verify consistency --json
-  step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
-  step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --json
-  step initial_angles    "$exe" study cases/study_initial_angles.json --out "$out/initial_angles" --json
+  # The studies two members at a time on one thread each (the same bits as on two threads): the
+  # serial LU-SGS sweeps then leave no core idle (about 1.2 times the throughput, session 13).
+  step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --parallel 2 --json
+  step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --parallel 2 --json
+  step initial_angles    "$exe" study cases/study_initial_angles.json --out "$out/initial_angles" --parallel 2 --json
 else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
 (3 % bound), the robustness check at 40 deg, the hardest start (at 0 deg the coarse mesh's flow does not settle: see the README), moving-mesh checks over 100 steps (their GCL residual is \
