@@ -10,7 +10,8 @@
 // to three orders, and that error would swamp the differences of the finer steps. The time
 // scheme under test is the same for either spatial order, and for either pseudo-time solver:
 // the steady start and each step's iterations are LU-SGS's, as in the note cases (the
-// four-stage scheme's, until session 13, gave the same orders to 4 digits at 2.7 times the cost).
+// four-stage scheme's, until session 13, gave the same orders to 4 digits at about three times
+// the cost).
 #include <cmath>
 #include <iomanip>
 #include <iostream>

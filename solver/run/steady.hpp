@@ -1,6 +1,8 @@
 #pragma once
 // A steady solution at a fixed angle of attack (free stream rotated, mesh fixed): four-stage
-// Runge-Kutta with local time steps from a free-stream start, until the density residual has
+// Runge-Kutta with local time steps (steady.solver "rk4", the note's), or matrix-free LU-SGS
+// (time/lu_sgs.hpp with no physical term; "lu_sgs": the same converged state in fewer, cheaper
+// iterations), from the given start (e.g. the free stream), until the density residual has
 // fallen steady.residual_orders orders, or Cm has stayed within steady.cm_tolerance for
 // steady.cm_window iterations (the criterion when the limiter stalls the residual; a
 // symmetric body at zero incidence, whose Cm is zero from the start, switches it off with a
