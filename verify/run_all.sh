@@ -56,10 +56,11 @@ note cases, the initial-angle and mesh-sensitivity studies run to trim; the robu
   step deformation_limit "$exe" verify deformation-limit --json
   step temporal_order    "$exe" verify temporal-order --json
   step consistency       "$exe" verify consistency --json
-  # The studies two members at a time on one thread each (the same bits as on two threads): the
-  # serial LU-SGS sweeps then leave no core idle (about 1.2 times the throughput, session 13).
-  step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --parallel 2 --json
-  step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --parallel 2 --json
+  step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
+  step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --json
+  # Eight members of about equal length: two at a time on one thread each (the same bits as on
+  # two threads), so the serial LU-SGS sweeps leave no core idle (about 1.2 times the throughput,
+  # session 13). The other studies' last member would run alone on one thread.
   step initial_angles    "$exe" study cases/study_initial_angles.json --out "$out/initial_angles" --parallel 2 --json
 else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
