@@ -6,7 +6,9 @@
 #                sweeps, moving meshes, GCL, deformation limit, temporal order, consistency, the
 #                five-case, mesh and initial-angle studies), written under reports/verify/full/
 #                with index.html, summary.json and a pass/fail table (exit 1 if a check failed).
-#                Hours on 2 cores; studies resume if stopped.
+#                Hours on 2 cores (more than a working session), so it resumes: a step that
+#                finished in an earlier call with the same binary, case files and command line is
+#                kept, and the studies keep their finished members. make verify FRESH=1: from nothing.
 #   make verify QUICK=1  the same on coarse meshes with short runs, under 15 minutes, in
 #                reports/verify/quick/ (CI runs it)
 #   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
@@ -55,7 +57,7 @@ run: build
 	@echo "report: reports/runs/main/index.html"
 
 verify: build
-	verify/run_all.sh $(BUILD)/bin/freetrim reports/verify/$(PROFILE) $(PROFILE)
+	verify/run_all.sh $(BUILD)/bin/freetrim reports/verify/$(PROFILE) $(PROFILE) $(if $(FRESH),fresh)
 
 debug:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \

@@ -4,39 +4,75 @@
 # reports, then OUT/index.html and OUT/summary.json (`freetrim report OUT`) and the checks table.
 # Exit 1 if a check failed or a step left no result: a failure is not hidden behind the logs.
 #
-# Usage: verify/run_all.sh FREETRIM OUT full|quick
-#   full   the issues' levels (medium and fine meshes, runs to trim): hours on 2 cores
-#   quick  coarse meshes and short runs: under 15 minutes on 2 cores (CI runs it)
+# Usage: verify/run_all.sh FREETRIM OUT full|quick [fresh]
+#   full   the issues' levels (medium and fine meshes, runs to trim): hours on 2 cores (4 or more,
+#          longer than a working session), so it resumes: a step finished (exit 0) in an earlier
+#          call is kept if its record OUT/NAME.step names the same inputs (the binary's and the
+#          case files' sha256 and the command line), and the studies keep their finished members
+#   quick  coarse meshes and short runs: under 15 minutes on 2 cores (CI runs it); always recomputed
+#   fresh  the full profile from nothing: its records, logs, studies and sweep go first
 set -uo pipefail
-exe=$(realpath "$1"); out=$(realpath -m "$2"); profile="${3:-full}"
+exe=$(realpath "$1"); out=$(realpath -m "$2"); profile="${3:-full}"; fresh="${4:-}"
 src=$(cd "$(dirname "$0")/.." && pwd)
 case "$profile" in full|quick) ;; *) echo "run_all.sh: profile must be full or quick, not '$profile'" >&2; exit 2 ;; esac
+case "$fresh" in ""|fresh) ;; *) echo "run_all.sh: the fourth argument may only be 'fresh', not '$fresh'" >&2; exit 2 ;; esac
 mkdir -p "$out"
-# Nothing of an earlier call may stand in for this one's results: its logs and summary go. The
-# full profile's studies keep their finished runs (hours; they resume); the quick profile's
-# are recomputed, as they are short.
-rm -f "$out"/*.log "$out"/*.err "$out/summary.json" "$out/profile.json" "$out/index.html"
-[ "$profile" = quick ] && rm -rf "$out/five_cases" "$out/initial_angles" "$out/robustness"
+# Nothing of an earlier call may stand in for this one's results unless its record says it was
+# computed from the same inputs: the summary and report always go; the quick profile (and a fresh
+# full one) recomputes everything.
+rm -f "$out/summary.json" "$out/profile.json" "$out/index.html"
+if [ "$profile" = quick ] || [ -n "$fresh" ]; then
+  rm -f "$out"/*.log "$out"/*.err "$out"/*.step
+  rm -rf "$out/five_cases" "$out/initial_angles" "$out/mesh_sensitivity" "$out/robustness"
+fi
 # Each mesh is made once in a call (meshgen/generate_mesh.cpp): the steps and the studies' members
 # read it from here, the same bits (a fresh folder each call, so a changed mesher is not skipped).
 rm -rf "$out/mesh_cache"
 export FREETRIM_MESH_CACHE="$out/mesh_cache"
+# A log without a record is from a step that did not end (or from before records): it goes.
+for f in "$out"/*.log; do [ -e "$f" ] && [ ! -f "${f%.log}.step" ] && rm -f "$f" "${f%.log}.err"; done
 cd "$src"
+# The inputs every step's result depends on besides its command line.
+inputs=$(cat "$exe" cases/*.json | sha256sum | cut -d' ' -f1)
 steps=()
 t_start=$(date +%s%N)
 
 # step NAME COMMAND...: run it, stdout to OUT/NAME.log (its last line the JSON result), stderr to
-# OUT/NAME.err; its wall time and exit status are kept.
+# OUT/NAME.err; its wall time and exit status are kept, and in OUT/NAME.step (lines: inputs key,
+# seconds, exit status, when it ended) for the full profile's next call.
+kept=(); names=()
 step() {
   local name=$1; shift
+  names+=("$name")
+  local key; key=$(printf '%s\n' "$inputs" "$*" | sha256sum | cut -d' ' -f1)
+  local record="$out/$name.step"
+  if [ "$profile" = full ] && [ -f "$record" ] && [ "$(sed -n 1p "$record")" = "$key" ] &&
+     [ "$(sed -n 3p "$record")" = 0 ] && [ -s "$out/$name.log" ]; then
+    local seconds; seconds=$(sed -n 2p "$record")
+    echo "== $name: kept, finished in an earlier call on $(sed -n 4p "$record") in $seconds s"
+    steps+=("{\"name\": \"$name\", \"seconds\": $seconds, \"exit\": 0, \"kept_from\": \"$(sed -n 4p "$record")\"}")
+    kept+=("$name")
+    return
+  fi
+  rm -f "$record"
+  # A step's own folder (--out DIR: a study or sweep, which resume their finished members) is kept
+  # only if it was made from the same inputs (its .inputs file); else it starts empty.
+  local dir="" prev=""
+  for a in "$@"; do [ "$prev" = --out ] && dir=$a; prev=$a; done
+  if [ -n "$dir" ] && [ "$(cat "$dir/.inputs" 2>/dev/null)" != "$inputs" ]; then
+    rm -rf "$dir"; mkdir -p "$dir"; echo "$inputs" >"$dir/.inputs"
+  fi
   echo "== $name: $*"
   local t0; t0=$(date +%s%N)
   "$@" >"$out/$name.log" 2>"$out/$name.err"
   local rc=$?
   local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+  local seconds; seconds=$((ms / 1000)).$(printf %03d $((ms % 1000)))
   grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
-  printf '   (%d.%03d s, exit %d)\n' $((ms / 1000)) $((ms % 1000)) "$rc"
-  steps+=("{\"name\": \"$name\", \"seconds\": $((ms / 1000)).$(printf %03d $((ms % 1000))), \"exit\": $rc}")
+  printf '   (%s s, exit %d)\n' "$seconds" "$rc"
+  steps+=("{\"name\": \"$name\", \"seconds\": $seconds, \"exit\": $rc}")
+  printf '%s\n%s\n%d\n%s\n' "$key" "$seconds" "$rc" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" >"$record.tmp" &&
+    mv "$record.tmp" "$record"
 }
 
 if [ "$profile" = full ]; then
@@ -84,10 +120,21 @@ fi
 for d in "$out"/*/; do
   if [ -f "$d/study.json" ] || [ -f "$d/sweep_summary.json" ]; then "$exe" report "$d" >/dev/null || echo "report of $d failed"; fi
 done
+# Only this call's steps speak in the report: the logs and records of any other name go.
+for f in "$out"/*.step; do
+  [ -e "$f" ] || continue
+  n=$(basename "$f" .step)
+  case " ${names[*]} " in *" $n "*) ;; *) rm -f "$f" "$out/$n.log" "$out/$n.err" ;; esac
+done
 total_ms=$(( ($(date +%s%N) - t_start) / 1000000 ))
+# steps_seconds: the steps' own times, this call's or, for a kept step, the call's that ran it.
+steps_seconds=$(printf '%s\n' "${steps[@]}" | sed -E 's/.*"seconds": ([0-9.]+).*/\1/' | awk '{s += $1} END {printf "%.3f", s}')
+if [ ${#kept[@]} -gt 0 ]; then
+  description="$description Kept from earlier calls (the same inputs; their seconds are those calls'): ${kept[*]}."
+fi
 {
   echo "{\"profile\": \"$profile\", \"description\": \"$description\","
-  echo " \"total_seconds\": $((total_ms / 1000)), \"steps\": ["
+  echo " \"total_seconds\": $((total_ms / 1000)), \"steps_seconds\": $steps_seconds, \"steps_kept\": ${#kept[@]}, \"steps\": ["
   (IFS=,; echo "  ${steps[*]}")
   echo "]}"
 } >"$out/profile.json"
