@@ -29,6 +29,8 @@ target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_
 gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
+# make verify's resumption (verify/run_all.sh) with a stand-in for the programs: seconds.
+add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 
 # Small versions of the verification programs (the full ones run in `make verify`).
 add_test(NAME verify_freestream_fixed_coarse
