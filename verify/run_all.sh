@@ -32,8 +32,9 @@ export FREETRIM_MESH_CACHE="$out/mesh_cache"
 # A log without a record is from a step that did not end (or from before records): it goes.
 for f in "$out"/*.log; do [ -e "$f" ] && [ ! -f "${f%.log}.step" ] && rm -f "$f" "${f%.log}.err"; done
 cd "$src"
-# The inputs every step's result depends on besides its command line.
-inputs=$(cat "$exe" cases/*.json | sha256sum | cut -d' ' -f1)
+# The inputs every step's result depends on besides its command line (the case files in byte
+# order, so that the key does not depend on the locale).
+inputs=$({ cat "$exe"; find cases -maxdepth 1 -name '*.json' | LC_ALL=C sort | xargs cat; } | sha256sum | cut -d' ' -f1)
 steps=()
 t_start=$(date +%s%N)
 
