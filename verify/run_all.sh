@@ -35,8 +35,10 @@ cd "$src"
 # The inputs every step's result depends on besides its command line (the case files in byte
 # order, so that the key does not depend on the locale).
 inputs=$({ cat "$exe"; find cases -maxdepth 1 -name '*.json' | LC_ALL=C sort | xargs cat; } | sha256sum | cut -d' ' -f1)
-steps=()
+steps=(); steps_ms=0
 t_start=$(date +%s%N)
+# ms_to_seconds MS: milliseconds as seconds with three decimals (the records' and profile.json's form)
+ms_to_seconds() { printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)); }
 
 # step NAME COMMAND...: run it, stdout to OUT/NAME.log (its last line the JSON result), stderr to
 # OUT/NAME.err; its wall time and exit status are kept, and in OUT/NAME.step (lines: inputs key,
@@ -46,12 +48,13 @@ step() {
   local name=$1; shift
   names+=("$name")
   local key; key=$(printf '%s\n' "$inputs" "$*" | sha256sum | cut -d' ' -f1)
-  local record="$out/$name.step"
-  if [ "$profile" = full ] && [ -f "$record" ] && [ "$(sed -n 1p "$record")" = "$key" ] &&
-     [ "$(sed -n 3p "$record")" = 0 ] && [ -s "$out/$name.log" ]; then
-    local seconds; seconds=$(sed -n 2p "$record")
-    echo "== $name: kept, finished in an earlier call on $(sed -n 4p "$record") in $seconds s"
-    steps+=("{\"name\": \"$name\", \"seconds\": $seconds, \"exit\": 0, \"kept_from\": \"$(sed -n 4p "$record")\"}")
+  local record="$out/$name.step" rec=()
+  [ -f "$record" ] && mapfile -t rec <"$record"  # key, seconds, exit status, end time
+  if [ "$profile" = full ] && [ "${#rec[@]}" = 4 ] && [ "${rec[0]}" = "$key" ] && [ "${rec[2]}" = 0 ] &&
+     [ -s "$out/$name.log" ]; then
+    echo "== $name: kept, finished in an earlier call on ${rec[3]} in ${rec[1]} s"
+    steps+=("{\"name\": \"$name\", \"seconds\": ${rec[1]}, \"exit\": 0, \"kept_from\": \"${rec[3]}\"}")
+    steps_ms=$((steps_ms + 10#${rec[1]/./}))
     kept+=("$name")
     return
   fi
@@ -68,7 +71,8 @@ step() {
   "$@" >"$out/$name.log" 2>"$out/$name.err"
   local rc=$?
   local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
-  local seconds; seconds=$((ms / 1000)).$(printf %03d $((ms % 1000)))
+  local seconds; seconds=$(ms_to_seconds "$ms")
+  steps_ms=$((steps_ms + ms))
   grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
   printf '   (%s s, exit %d)\n' "$seconds" "$rc"
   steps+=("{\"name\": \"$name\", \"seconds\": $seconds, \"exit\": $rc}")
@@ -128,14 +132,13 @@ for f in "$out"/*.step; do
   case " ${names[*]} " in *" $n "*) ;; *) rm -f "$f" "$out/$n.log" "$out/$n.err" ;; esac
 done
 total_ms=$(( ($(date +%s%N) - t_start) / 1000000 ))
-# steps_seconds: the steps' own times, this call's or, for a kept step, the call's that ran it.
-steps_seconds=$(printf '%s\n' "${steps[@]}" | sed -E 's/.*"seconds": ([0-9.]+).*/\1/' | awk '{s += $1} END {printf "%.3f", s}')
 if [ ${#kept[@]} -gt 0 ]; then
   description="$description Kept from earlier calls (the same inputs; their seconds are those calls'): ${kept[*]}."
 fi
 {
   echo "{\"profile\": \"$profile\", \"description\": \"$description\","
-  echo " \"total_seconds\": $((total_ms / 1000)), \"steps_seconds\": $steps_seconds, \"steps_kept\": ${#kept[@]}, \"steps\": ["
+  # steps_seconds: the steps' own times, this call's or, for a kept step, the call's that ran it.
+  echo " \"total_seconds\": $((total_ms / 1000)), \"steps_seconds\": $(ms_to_seconds "$steps_ms"), \"steps_kept\": ${#kept[@]}, \"steps\": ["
   (IFS=,; echo "  ${steps[*]}")
   echo "]}"
 } >"$out/profile.json"
