@@ -230,8 +230,10 @@ int main(int argc, char** argv) {
   study->add_option("--parallel", study_parallel, "Runs at once (overrides the study's \"parallel\")")
       ->check(CLI::PositiveNumber);
   study->add_option("--out", study_out, "Study folder (default: the study's output.dir)");
-  bool study_json = false;
+  bool study_json = false, study_force = false;
   study->add_flag("--json", study_json, "End stdout with one line of JSON: the study table");
+  study->add_flag("--force", study_force,
+                  "Run again the runs whose folders hold the outputs of another case (the study changed)");
 
   std::string report_dir;
   auto* report = app.add_subcommand("report", "Write index.html with its pictures for a run, sweep, study or "
@@ -282,7 +284,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*study) {
-      const auto result = ft::app::run_study(study_path, study_parallel, study_out);
+      const auto result = ft::app::run_study(study_path, study_parallel, study_out, study_force);
       if (study_json) std::cout << result.dump() << "\n";
       // 0: every run met the criterion, or (a study of short runs, "max_steps") none failed
       const bool short_runs_ok = result.contains("max_steps") && result["runs_failed"] == 0;

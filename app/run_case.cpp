@@ -1,6 +1,7 @@
 #include "run_case.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -9,6 +10,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <cstring>
 
 #include "flow/total_enthalpy.hpp"
 #include "io/checkpoint.hpp"
@@ -173,7 +175,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   ck.stop = &g_stop;
   ck.save_extra = [&](io::CheckpointWriter& w) {  // where the history and the field series stood
     hist.flush();  // (tellp() of an appending stream is 0 until its first write)
-    if (!hist) throw io::OutputError(hist_path + ": write failed (disk full?)");
+    if (!hist) throw io::OutputError(hist_path + ": write failed (" + std::strerror(errno) + ")");
     w.put("output.history_bytes", uint64_t(std::filesystem::file_size(hist_path)));
     std::vector<double> times;
     std::vector<std::string> files;

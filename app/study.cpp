@@ -18,6 +18,8 @@
 #include <algorithm>
 
 #include "grid_convergence.hpp"
+#include "output_folder.hpp"
+#include "resume_check.hpp"
 #include "study_verdict.hpp"
 #include "io/case_file.hpp"
 #include "io/input_file.hpp"
@@ -167,7 +169,27 @@ bool finished(const json& s) {
          (s["status"] == "complete" || s["status"] == "incomplete" || s["status"] == "failed");
 }
 
-pid_t launch(const std::string& exe, const Member& m, bool resume, long max_steps, int threads) {
+// The members whose folders hold the outputs of another case (the study, its base case or a
+// member's case file changed since they ran), each with the keys that differ: their results
+// describe another case and must not enter the table.
+std::map<size_t, std::string> members_with_other_outputs(const std::vector<Member>& members) {
+  std::map<size_t, std::string> out;
+  for (size_t i = 0; i < members.size(); ++i) {
+    const Member& m = members[i];
+    if (earlier_outputs(m.dir).empty()) continue;
+    std::ifstream in(m.dir + "/case.json");
+    const auto before = json::parse(in, nullptr, false);
+    const json now = io::load_case(m.case_path).resolved;
+    if (!before.is_object()) {
+      out[i] = "outputs without a readable case.json";
+    } else if (const auto diff = case_differences(before, now); !diff.empty()) {
+      out[i] = list_of(diff, 3);
+    }
+  }
+  return out;
+}
+
+pid_t launch(const std::string& exe, const Member& m, bool resume, bool force, long max_steps, int threads) {
   fs::create_directories(m.dir);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("study: fork failed: ") + std::strerror(errno));
@@ -181,6 +203,7 @@ pid_t launch(const std::string& exe, const Member& m, bool resume, long max_step
   std::signal(SIGTERM, SIG_DFL);
   std::vector<std::string> args{exe, "run", m.case_path};
   if (resume) args.push_back("--resume");
+  if (force) args.push_back("--force");
   if (max_steps > 0) args.insert(args.end(), {"--max-steps", std::to_string(max_steps)});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -191,7 +214,7 @@ pid_t launch(const std::string& exe, const Member& m, bool resume, long max_step
 }
 }  // namespace
 
-json run_study(const std::string& path, int parallel_override, const std::string& out_override) {
+json run_study(const std::string& path, int parallel_override, const std::string& out_override, bool force) {
   const json st = read_json(path, "study file");
   if (!st.is_object()) throw io::CaseError(path + ": a study file is one JSON object");
   const std::vector<std::string> keys{"name", "kind", "cases", "base_case", "initial_angles_deg", "levels",
@@ -228,6 +251,13 @@ json run_study(const std::string& path, int parallel_override, const std::string
   const std::vector<Member> members = members_of(path, st, dir);
   share_steady_starts(members);
   for (const auto& m : members) io::load_case(m.case_path);  // every member valid before any runs
+  const std::map<size_t, std::string> stale = members_with_other_outputs(members);
+  if (!stale.empty() && !force) {
+    std::vector<std::string> which;
+    for (const auto& [i, why] : stale) which.push_back(members[i].name + " (" + why + ")");
+    throw FolderError("study folder " + dir + ": the runs " + list_of(which, 4) +
+                      " were made with another case; choose another --out, or add --force to run them again");
+  }
   const int threads = std::max(1, omp_get_num_procs() / parallel);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   std::cout << "study " << name << " (" << kind << "): " << members.size() << " runs, " << parallel
@@ -247,16 +277,17 @@ json run_study(const std::string& path, int parallel_override, const std::string
   auto start_next = [&]() {
     while (next < members.size() && !g_study_stop) {
       const Member& m = members[next];
-      const json s = read_summary(m);
+      const bool rerun = stale.count(next) > 0;  // (--force) outputs of another case: run afresh
+      const json s = rerun ? json(nullptr) : read_summary(m);
       if (finished(s)) {
         std::cout << "  " << m.name << ": done before (" << s["status"].get<std::string>() << ")\n";
         ++next;
         continue;
       }
       const bool resume = fs::exists(m.dir + "/checkpoint.bin") && s.is_object();
-      std::cout << "  " << m.name << ": " << (resume ? "resuming" : "starting") << " (log " << m.dir
-                << "/run.log)\n" << std::flush;
-      running[launch(exe, m, resume, max_steps, threads)] = next++;
+      std::cout << "  " << m.name << ": " << (resume ? "resuming" : rerun ? "running again (--force)" : "starting")
+                << " (log " << m.dir << "/run.log)\n" << std::flush;
+      running[launch(exe, m, resume, rerun, max_steps, threads)] = next++;
       return;
     }
   };

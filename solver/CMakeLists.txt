@@ -30,6 +30,7 @@ target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json 
 # The edge: mesh files through VTK (.vtu) and the Gmsh library (.msh), and the dispatcher by
 # file extension. Only this library and the viz/ one see VTK.
 add_library(ft_mesh_files
+  io/isolated_reader.cpp
   io/vtu_mesh.cpp
   io/gmsh_mesh.cpp
   io/mesh_files.cpp

@@ -224,6 +224,14 @@ echo "{ \"kind\": \"cases\", \"cases\": [\"$work/study_base.json\", \"$work/stud
 check "study of cases: two runs" test "$(grep -c '"run": "' "$work/study_cases/study.json")" = 2
 check "study of cases: the steady start shared" grep -q '"start_from": ".*study_cases/base/steady_start.bin"' "$work/study_cases/damped/summary.json"
 check "study of cases: the same start" cmp "$work/study_cases/base/history.csv" "$work/study_cases/damped/history.csv"
+# A member's case changed after it ran: its results are of another case, refused; --force runs it again.
+sed -i 's/"damping": 0.05,/"damping": 0.07,/' "$work/study_damped.json"
+expect_error "study: a changed member refused" 2 'the runs damped (dynamics.damping: 0.05 -> 0.07) were made with another case' \
+  "$exe" study "$work/study_cases.json" --out "$work/study_cases"
+"$exe" study "$work/study_cases.json" --out "$work/study_cases" --force >"$work/study_force.log" 2>&1
+check "study --force: the changed member run again" grep -q "damped: running again (--force)" "$work/study_force.log"
+check "study --force: the unchanged member kept" grep -q "base: done before" "$work/study_force.log"
+check "study --force: the new case in the table's run" grep -q '"damping": 0.07' "$work/study_cases/damped/case.json"
 
 echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angle_deg\": [10] }" >"$work/study_typo.json"
 expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \

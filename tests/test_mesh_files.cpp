@@ -196,6 +196,15 @@ TEST(GmshMesh, CorruptOrTruncatedFilesAreClearErrors) {
   EXPECT_NE(error_reading(path.string()).find("cut.msh"), std::string::npos);
 }
 
+// Gmsh 4.8 reads wild memory on this file (three nodes declared, four listed): the reader runs
+// in a child process, so the crash is a MeshError naming the file, not the end of the run.
+TEST(GmshMesh, ReaderCrashIsAClearError) {
+  const std::string path = std::string(FREETRIM_SOURCE_DIR) + "/tests/data/meshes/msh2_more_nodes_than_declared.msh";
+  const std::string e = error_reading(path);
+  EXPECT_NE(e.find("msh2_more_nodes_than_declared.msh"), std::string::npos) << e;
+  EXPECT_NE(e.find("Gmsh's reader crashed on it"), std::string::npos) << e;
+}
+
 TEST(MeshFiles, UnknownExtensionIsNamed) {
   const fs::path path = temp_dir() / "mesh.stl";
   std::ofstream(path) << "solid x\n";

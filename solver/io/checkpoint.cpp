@@ -1,9 +1,12 @@
 #include "checkpoint.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "io/input_file.hpp"
+#include "io/output_file.hpp"
 
 namespace ft::io {
 
@@ -23,7 +26,7 @@ constexpr uint64_t kFnvBasis = 1469598103934665603ULL;
 
 CheckpointWriter::CheckpointWriter(std::string path) : path_(std::move(path)), hash_(kFnvBasis) {
   out_.open(path_ + ".tmp", std::ios::binary | std::ios::trunc);
-  if (!out_) throw CheckpointError("cannot write checkpoint " + path_ + ".tmp");
+  if (!out_) throw OutputError("cannot write checkpoint " + path_ + ".tmp (" + std::strerror(errno) + ")");
   write(kMagic, 4);
   write(&kVersion, sizeof kVersion);
 }
@@ -52,13 +55,12 @@ void CheckpointWriter::commit() {
   out_.write(reinterpret_cast<const char*>(&h), sizeof h);
   out_.close();  // errors of buffered writes (a full disk) show at the close
   if (!out_) {
+    const int err = errno;
     std::error_code ignored;
     std::filesystem::remove(path_ + ".tmp", ignored);
-    throw CheckpointError("writing checkpoint " + path_ + ".tmp failed (disk full?); the previous checkpoint is kept");
+    throw OutputError(path_ + ": write failed (" + std::strerror(err) + "); the previous checkpoint is kept");
   }
-  std::error_code e;
-  std::filesystem::rename(path_ + ".tmp", path_, e);
-  if (e) throw CheckpointError("cannot move checkpoint " + path_ + ".tmp into place: " + e.message());
+  move_into_place(path_ + ".tmp", path_);
 }
 
 CheckpointReader::CheckpointReader(std::string path) : path_(std::move(path)) {

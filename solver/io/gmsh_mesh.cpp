@@ -7,6 +7,7 @@
 #include <mutex>
 #include <unordered_map>
 
+#include "isolated_reader.hpp"
 #include "mesh_files.hpp"
 
 namespace ft::io {
@@ -27,7 +28,8 @@ struct GmshSession {
 };
 }  // namespace
 
-mesh::RawMesh read_gmsh_mesh(const std::string& path) {
+namespace {
+mesh::RawMesh read_gmsh_in_process(const std::string& path) {
   std::lock_guard<std::mutex> lock(gmsh_mutex);
   GmshSession session;
   try {
@@ -117,6 +119,13 @@ mesh::RawMesh read_gmsh_mesh(const std::string& path) {
     throw MeshError(path + ": the mesh needs physical surface groups named \"body\" and \"farfield\"" +
                     " (found: " + (found.empty() ? "none" : found) + ")");
   return m;
+}
+}  // namespace
+
+// Gmsh 4.8's MSH2 reader reads wild memory on some corrupt files (fewer nodes declared than
+// listed) and spins on others: it runs in a child process.
+mesh::RawMesh read_gmsh_mesh(const std::string& path) {
+  return read_mesh_isolated(path, ".msh", "Gmsh", read_gmsh_in_process);
 }
 
 }  // namespace ft::io

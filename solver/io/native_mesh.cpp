@@ -4,7 +4,10 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <string_view>
 #include <vector>
+
+#include "output_file.hpp"
 
 namespace ft::io {
 
@@ -42,11 +45,7 @@ void write_native_mesh(const std::string& path, const mesh::RawMesh& m) {
   put(buf, m.boundary_tags.data(), m.boundary_tags.size());
   const uint64_t hash = fnv1a(buf.data() + kHeader, buf.size() - kHeader);
   put(buf, &hash, 1);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw MeshError(path + ": cannot open for writing");
-  out.write(reinterpret_cast<const char*>(buf.data()), std::streamsize(buf.size()));
-  out.close();  // a full disk shows at the close
-  if (!out) throw MeshError(path + ": write failed (disk full?)");
+  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(buf.data()), buf.size()));
 }
 
 mesh::RawMesh read_native_mesh(const std::string& path) {

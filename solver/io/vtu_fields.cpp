@@ -3,17 +3,22 @@
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkNew.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <fstream>
+#include <cerrno>
+#include <filesystem>
 #include <iomanip>
+#include <sstream>
 #include <unordered_map>
 
 #include "mesh/raw_mesh.hpp"
+#include "output_file.hpp"
+#include "vtk_errors.hpp"
 
 namespace ft::io {
 
@@ -26,13 +31,26 @@ vtkNew<vtkDoubleArray> array(const char* name, int components, vtkIdType n) {
   return a;
 }
 
+// Written to a temporary and renamed: ParaView, the report or a study never read half a file.
 void write(const std::string& path, vtkUnstructuredGrid* grid) {
+  const std::string tmp = temporary_for(path);
   vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetFileName(path.c_str());
+  vtkNew<VtkErrorCatcher> errors;
+  errors->watch(w);
+  w->SetFileName(tmp.c_str());
   w->SetInputData(grid);
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
-  if (w->Write() != 1) throw mesh::MeshError(path + ": writing the .vtu failed");
+  errno = 0;
+  if (w->Write() != 1 || w->GetErrorCode() != vtkErrorCode::NoError) {
+    const int err = errno;
+    if (err) write_failed(tmp, path, err);
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw OutputError(path + ": writing the .vtu failed (" +
+                      vtkErrorCode::GetStringFromErrorCode(w->GetErrorCode()) + "): " + errors->message);
+  }
+  move_into_place(tmp, path);
 }
 }  // namespace
 
@@ -107,7 +125,7 @@ void write_body_surface(const std::string& path, const mesh::TetMesh& m,
 }
 
 void write_pvd(const std::string& path, const std::vector<std::pair<double, std::string>>& steps) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n"
       << std::setprecision(12);
   // The file names as XML attribute values (escaped: a name is data, never markup).
@@ -128,8 +146,7 @@ void write_pvd(const std::string& path, const std::vector<std::pair<double, std:
   for (const auto& [t, file] : steps)
     out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << escaped(file) << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
-  out.close();  // a full disk shows at the close
-  if (!out) throw mesh::MeshError(path + ": write failed");
+  write_file_atomic(path, out.str());
 }
 
 }  // namespace ft::io

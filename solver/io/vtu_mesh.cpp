@@ -3,7 +3,6 @@
 // (1 body, 2 farfield) on triangles, so ParaView shows the patches directly.
 #include <vtkCellData.h>
 #include <vtkCellType.h>
-#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
@@ -13,20 +12,16 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
 #include <cerrno>
-#include <cstdio>
-#include <new>
 #include <filesystem>
 #include <climits>
 #include <string>
 
 #include "mesh_files.hpp"
-#include "native_mesh.hpp"
+#include "output_file.hpp"
+#include "vtk_errors.hpp"
+#include "isolated_reader.hpp"
 
 namespace ft::io {
 
@@ -34,16 +29,6 @@ using mesh::MeshError;
 
 namespace {
 constexpr const char* kTagArray = "boundary_tag";
-
-// Collects VTK error messages (instead of letting VTK print them and carry on).
-class ErrorCatcher : public vtkCommand {
- public:
-  static ErrorCatcher* New() { return new ErrorCatcher; }
-  void Execute(vtkObject*, unsigned long, void* data) override {
-    if (message.empty() && data) message = static_cast<const char*>(data);
-  }
-  std::string message;
-};
 }  // namespace
 
 void write_vtu_mesh(const std::string& path, const mesh::RawMesh& m) {
@@ -72,25 +57,32 @@ void write_vtu_mesh(const std::string& path, const mesh::RawMesh& m) {
   }
   grid->GetCellData()->AddArray(tags);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  vtkNew<ErrorCatcher> errors;
-  writer->AddObserver(vtkCommand::ErrorEvent, errors);
-  writer->SetFileName(path.c_str());
+  vtkNew<VtkErrorCatcher> errors;
+  errors->watch(writer);
+  const std::string tmp = temporary_for(path);  // renamed once whole: no reader sees half a mesh
+  writer->SetFileName(tmp.c_str());
   writer->SetInputData(grid);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  if (writer->Write() != 1 || !errors->message.empty())
-    throw MeshError(path + ": writing the .vtu failed: " + errors->message);
+  errno = 0;
+  if (writer->Write() != 1 || !errors->message.empty()) {
+    if (const int err = errno) write_failed(tmp, path, err);
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw OutputError(path + ": writing the .vtu failed: " + errors->message);
+  }
+  move_into_place(tmp, path);
 }
 
 namespace {
-mesh::RawMesh from_reader(vtkXMLUnstructuredGridReader* reader, ErrorCatcher* errors, const std::string& path);
+mesh::RawMesh from_reader(vtkXMLUnstructuredGridReader* reader, VtkErrorCatcher* errors, const std::string& path);
 }
 
 namespace {
 mesh::RawMesh read_vtu_in_process(const std::string& path) {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
-  vtkNew<ErrorCatcher> errors;
-  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<VtkErrorCatcher> errors;
+  errors->watch(reader);
   if (!reader->CanReadFile(path.c_str()))
     throw MeshError(path + ": not a readable VTK XML unstructured grid (.vtu)");
   reader->SetFileName(path.c_str());
@@ -98,76 +90,23 @@ mesh::RawMesh read_vtu_in_process(const std::string& path) {
 }
 }  // namespace
 
-// VTK 9.1's XML reader itself dereferences a null pointer on some corrupt files (an appended
-// array shorter than its cells): the file is read in a child process, which hands the mesh back
-// as a native mesh file, or its error message through a pipe; a child killed by a signal is a
-// MeshError naming the file, not a crash of the run.
+// VTK 9.1's XML reader dereferences a null pointer on some corrupt files (an appended array
+// shorter than its cells) and allocates gigabytes on others: it runs in a child process.
 mesh::RawMesh read_vtu_mesh(const std::string& path) {
-  const std::string handover = (std::filesystem::temp_directory_path() /
-                                ("freetrim_vtu_" + std::to_string(::getpid()) + ".ftm")).string();
-  int pipe_fd[2];
-  if (::pipe(pipe_fd) != 0) return read_vtu_in_process(path);
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(pipe_fd[0]), ::close(pipe_fd[1]);
-    return read_vtu_in_process(path);
-  }
-  if (pid == 0) {
-    ::close(pipe_fd[0]);
-#if !defined(__SANITIZE_ADDRESS__)  // (AddressSanitizer reserves terabytes of address space)
-    // A corrupt block header makes VTK allocate gigabytes (a compressed array's block table):
-    // bounded here by what a mesh of this file's size can need.
-    std::error_code e;
-    const uintmax_t size = std::filesystem::file_size(path, e);
-    const rlim_t limit = rlim_t(2) * 1024 * 1024 * 1024 + (e ? 0 : rlim_t(size) * 64);
-    const rlimit as{limit, limit};
-    ::setrlimit(RLIMIT_AS, &as);
-#endif
-    int code = 0;
-    std::string message;
-    try {
-      write_native_mesh(handover, read_vtu_in_process(path));
-    } catch (const std::bad_alloc&) {
-      message = path + ": corrupt .vtu: reading it needs more memory than a mesh of its size can (a corrupt array header?)";
-      code = 1;
-    } catch (const std::exception& e) {
-      message = e.what(), code = 1;
-    }
-    if (!message.empty() && ::write(pipe_fd[1], message.data(), message.size()) < 0) code = 2;
-    ::_exit(code);
-  }
-  ::close(pipe_fd[1]);
-  std::string message;
-  char chunk[4096];
-  for (ssize_t n; (n = ::read(pipe_fd[0], chunk, sizeof chunk)) > 0;) message.append(chunk, size_t(n));
-  ::close(pipe_fd[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  struct Remove {
-    const std::string& p;
-    ~Remove() { std::error_code e; std::filesystem::remove(p, e); }
-  } remove{handover};
-  // A crash: killed by the signal, or (under AddressSanitizer, which catches the signal) an exit
-  // without a message.
-  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0 && message.empty()))
-    throw MeshError(path + ": corrupt .vtu: VTK's reader crashed on it");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw MeshError(message);
-  return read_native_mesh(handover);
+  return read_mesh_isolated(path, ".vtu", "VTK", read_vtu_in_process);
 }
 
 mesh::RawMesh parse_vtu_mesh(const std::string& text, const std::string& path) {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
-  vtkNew<ErrorCatcher> errors;
-  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<VtkErrorCatcher> errors;
+  errors->watch(reader);
   reader->ReadFromInputStringOn();
   reader->SetInputString(text);
   return from_reader(reader, errors, path);
 }
 
 namespace {
-mesh::RawMesh from_reader(vtkXMLUnstructuredGridReader* reader, ErrorCatcher* errors, const std::string& path) {
+mesh::RawMesh from_reader(vtkXMLUnstructuredGridReader* reader, VtkErrorCatcher* errors, const std::string& path) {
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->message.empty())
