@@ -2,6 +2,10 @@
 // stream at any angle stays uniform to round-off (the wall replaced by far-field conditions).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iostream>
+#include <random>
+
 #include "flow/loads.hpp"
 #include "flow/residual.hpp"
 #include "flow/total_enthalpy.hpp"
@@ -251,6 +255,71 @@ TEST(Limiter, CellScopeKeepsTheCellsAheadOfAJumpFromExpanding) {
   };
   EXPECT_GT(lowest_density_ahead(cell), 1.0 - 1e-12);
   EXPECT_LT(lowest_density_ahead(face), 1.0 - 1e-3);
+}
+
+// The scheme commutes with a rigid rotation of the whole problem when the velocity is limited as
+// a vector: the residual of a rough state (a density jump, a swirl, random noise, so that every
+// limiter is active) with the stream turned by alpha on a mesh, against the residual of the same
+// problem turned back by alpha (the mesh rotated, the stream along x, the velocities rotated),
+// rotated forward again. Limited component by component in the mesh's axes (the negative
+// control) the two differ in the limiter's switches: by orders of magnitude more than round-off.
+TEST(Limiter, VectorVelocityLimitingCommutesWithARotation) {
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 6;
+  spec.perturbation = 0.3;
+  spec.tag = [](const mesh::Vec3& c) { return c.x() < 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
+  const mesh::RawMesh raw = mesh::box_mesh(spec);
+  const double alpha = 23.0;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(-alpha * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  ASSERT_LT((turn * Eigen::Vector3d::UnitX() - flow::FreeStream(4.0, alpha, "freestream", flow::Gas{}).velocity().normalized()).norm(), 1e-15);
+  mesh::RawMesh raw_back = raw;  // the problem turned back: the stream along x
+  for (auto& x : raw_back.nodes) x = turn.transpose() * x;
+  // Not renumbered: the same cells, nodes and faces in the same order on both meshes.
+  const mesh::TetMesh m = mesh::TetMesh::build(raw, "box", false), m_back = mesh::TetMesh::build(raw_back, "box", false);
+
+  flow::FlowConfig cfg;
+  cfg.free_stream = {4.0, alpha, "freestream", cfg.gas};
+  cfg.order = 2;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-0.2, 0.2);
+  std::vector<flow::State> q(size_t(m.n_cells())), q_back(q.size());
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    const Eigen::Vector3d x = m.cell_centroid[c];
+    flow::Primitive w = cfg.free_stream.primitive();
+    w.rho *= (x.x() + 0.3 * x.z() > 0.5 ? 3.0 : 1.0) * (1.0 + noise(random));
+    w.u += w.u.norm() * Eigen::Vector3d(noise(random) - (x.y() - 0.5), x.x() - 0.5 + noise(random), noise(random));
+    w.p *= 1.0 + noise(random);
+    q[c] = cfg.gas.conserved(w);
+    w.u = turn.transpose() * w.u;
+    q_back[c] = cfg.gas.conserved(w);
+  }
+  auto deviation = [&](flow::Limiter limiter, bool cell_scope, bool vector) {
+    flow::FlowConfig a = cfg, b = cfg;
+    a.limiter = b.limiter = limiter;
+    a.cell_limiter = b.cell_limiter = cell_scope;
+    a.vector_limiter = b.vector_limiter = vector;
+    b.free_stream = {4.0, 0.0, "freestream", cfg.gas};
+    flow::Residual ra(m, a), rb(m_back, b);
+    std::vector<flow::State> r(q.size()), r_back(q.size());
+    ra.evaluate(q, {}, r);
+    rb.evaluate(q_back, {}, r_back);
+    double worst = 0, scale = 0;
+    for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+      const Eigen::Vector3d mom = turn * Eigen::Vector3d(r_back[c][1], r_back[c][2], r_back[c][3]);
+      const flow::State turned{r_back[c][0], mom.x(), mom.y(), mom.z(), r_back[c][4]};
+      for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(turned[k] - r[c][k])), scale = std::max(scale, std::abs(r[c][k]));
+    }
+    return worst / scale;
+  };
+  for (auto limiter : {flow::Limiter::Minmod, flow::Limiter::Venkatakrishnan})
+    for (bool cell_scope : {false, true}) {
+      const double vector = deviation(limiter, cell_scope, true), components = deviation(limiter, cell_scope, false);
+      std::cout << (cell_scope ? "cell" : "face") << " scope, " << (limiter == flow::Limiter::Minmod ? "minmod" : "Venkatakrishnan")
+                << ": relative deviation " << vector << " (vector), " << components << " (components)\n";
+      EXPECT_LT(vector, 1e-13) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
+      EXPECT_GT(components, 1e3 * vector) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
+    }
+  EXPECT_LT(deviation(flow::Limiter::None, false, false), 1e-13);  // no limiter: nothing depends on the axes
 }
 
 TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {

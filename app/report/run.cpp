@@ -146,7 +146,9 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
                {"ratio of specific heats", v(f, "gamma"), ""},
                {"flux", flux_name(v(f, "flux")), ""},
                {"order", v(f, "order") == "2" ? "second (MUSCL)" : v(f, "order") == "1" ? "first" : v(f, "order"), ""},
-               {"limiter", limiter_name(v(f, "limiter")) + (at(f, "limiter_scope").is_string() ? ", per " + v(f, "limiter_scope") : ""), ""},
+               {"limiter", limiter_name(v(f, "limiter")) + (at(f, "limiter_scope").is_string() ? ", per " + v(f, "limiter_scope") : "") +
+                              (!at(f, "velocity_limiting").is_string() ? ""
+                               : v(f, "velocity_limiting") == "vector" ? ", velocity as a vector" : ", velocity by components"), ""},
                {"U_ref (time scale)", v(f, "reference_velocity") == "sound" ? "free-stream speed of sound" : "free-stream speed", ""}};
   out.push_back(flow);
   if (mode != "fixed") {

@@ -33,6 +33,13 @@
 // cell_limiter instead takes one factor per cell and variable, the smallest its four faces need
 // against the range of all its neighbours (Barth & Jespersen, AIAA 89-0366): face-wise limiting
 // lets a cell ahead of a shock expand (flow/residual.hpp).
+// The note limits each primitive variable, the velocity's Cartesian components among them; the
+// limited scheme then depends on the mesh's axes (a rotated problem switches the limiter
+// elsewhere). FlowConfig::vector_limiter limits the velocity as one vector, with one factor for
+// its three components: at cell scope the length of its increment against the radius of the ball
+// round u_i that holds the neighbours' velocities, max_j |u_j - u_i| (the vector form of Barth &
+// Jespersen's bound); at face scope against the part of u_j - u_i along the increment. Lengths and
+// projections do not change under a rotation, so neither does the scheme.
 // Primitive variables are reconstructed, and a face whose reconstructed density or pressure is
 // not positive falls back to first order (counted).
 #include <stdexcept>

@@ -98,34 +98,50 @@ void Residual::prepare(const std::vector<State>& q) {
   if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) limit_cells();
 }
 
+Vec3 Residual::increment_velocity(mesh::Index c, int k) const {
+  return {increment(c, k, 1), increment(c, k, 2), increment(c, k, 3)};
+}
+
 double Residual::increment(mesh::Index c, int k, int v) const {
   const auto& t = mesh_.cell_nodes[c];
   return ((node_w_[t[(k + 1) & 3]][v] + node_w_[t[(k + 2) & 3]][v] + node_w_[t[(k + 3) & 3]][v]) / 3.0 -
           node_w_[t[k]][v]) / 4.0;  // eq. (9)
 }
 
+double Residual::limited_increment(double delta, double bound, int v, mesh::Index c) const {
+  return config_.limiter == Limiter::Minmod ? minmod(delta, bound)
+                                            : venkatakrishnan(delta, bound, eps_scale2_[v] * mesh_.volume[c]);
+}
+
 void Residual::limit_cells() {
+  const bool vector = config_.vector_limiter;
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     const PrimitiveArray& wc = cell_w_[c];
     PrimitiveArray lo = wc, hi = wc;
+    double radius = 0.0;  // the velocity: the largest |u_j - u_c| of the neighbours
     for (int k = 0; k < 4; ++k) {
       const mesh::Index f = mesh_.cell_faces[c][k];
       const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
       const PrimitiveArray w = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
       for (int v = 0; v < 5; ++v) lo[v] = std::min(lo[v], w[v]), hi[v] = std::max(hi[v], w[v]);
+      radius = std::max(radius, velocity_difference(w, wc).norm());
     }
     PrimitiveArray phi{1, 1, 1, 1, 1};
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < 4; ++k) {
       for (int v = 0; v < 5; ++v) {
+        if (vector && v >= 1 && v <= 3) continue;
         const double delta = increment(c, k, v);
         if (delta == 0.0) continue;
-        const double bound = (delta > 0.0 ? hi[v] : lo[v]) - wc[v];
-        const double limited = config_.limiter == Limiter::Minmod
-                                   ? minmod(delta, bound)
-                                   : venkatakrishnan(delta, bound, eps_scale2_[v] * mesh_.volume[c]);
-        phi[v] = std::min(phi[v], limited / delta);
+        phi[v] = std::min(phi[v], limited_increment(delta, (delta > 0.0 ? hi[v] : lo[v]) - wc[v], v, c) / delta);
       }
+      if (!vector) continue;
+      // The velocity as one vector: its increment's length against the ball round u_c that holds
+      // the neighbours' velocities, one factor for the three components (rotation-invariant).
+      const double length = increment_velocity(c, k).norm();
+      if (length > 0.0) phi[1] = std::min(phi[1], limited_increment(length, radius, 1, c) / length);
+    }
+    if (vector) phi[2] = phi[3] = phi[1];
     cell_phi_[c] = phi;
   }
 }
@@ -140,6 +156,17 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
                                     int side) const {
   const PrimitiveArray& wc = cell_w_[c];
   const double fade = fade_[c];
+  // Face scope, the velocity as one vector: its increment's length against the part of the
+  // difference to the neighbour along it (eqs. 10-12 for the component along the increment;
+  // rotation-invariant), one factor for the three components.
+  double velocity_phi = 1.0;
+  const bool face_vector = config_.vector_limiter && !config_.cell_limiter && config_.limiter != Limiter::None &&
+                           freeze_state_ != Freeze::Frozen;
+  if (face_vector) {
+    const Vec3 d = increment_velocity(c, k);
+    const double length = d.norm();
+    if (length > 0.0) velocity_phi = limited_increment(length, velocity_difference(w_other, wc).dot(d) / length, 1, c) / length;
+  }
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
     const double delta = increment(c, k, v);
@@ -148,10 +175,9 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
     } else if (freeze_state_ == Freeze::Frozen) {
       out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta;
     } else {
-      const double limited = config_.cell_limiter ? cell_phi_[c][v] * delta
-                             : config_.limiter == Limiter::Minmod
-                                 ? minmod(delta, w_other[v] - wc[v])  // eqs. (10)-(12)
-                                 : venkatakrishnan(delta, w_other[v] - wc[v], eps_scale2_[v] * mesh_.volume[c]);
+      const double limited = config_.cell_limiter                    ? cell_phi_[c][v] * delta
+                             : face_vector && v >= 1 && v <= 3       ? velocity_phi * delta
+                                                                     : limited_increment(delta, w_other[v] - wc[v], v, c);  // eqs. (10)-(12)
       out[v] = wc[v] + fade * limited;
       if (freeze_state_ == Freeze::Recording)
         phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;

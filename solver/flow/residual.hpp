@@ -68,6 +68,11 @@ struct FlowConfig {
   // cells ahead of the bow shock at Mach 6-15 and a fifth of the free stream's pressure). With
   // the cell's factor the upstream bound (no neighbour below it) stops both.
   bool cell_limiter = false;
+  // The velocity limited as one vector (one factor for its three components, from its
+  // increment's length), so that the scheme commutes with a rotation of the problem: limited
+  // component by component in the mesh's axes, a free run (the mesh turns) and a sweep (the
+  // stream turns) solve slightly different problems. false: component by component.
+  bool vector_limiter = false;
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
   // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
@@ -153,6 +158,12 @@ class Residual {
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor
   // The unlimited increment of eq. (9) of cell c on its local face k.
   double increment(mesh::Index c, int k, int v) const;
+  Vec3 increment_velocity(mesh::Index c, int k) const;  // (increment of u, v, w)
+  // eqs. (10)-(12) (minmod) or Venkatakrishnan's form, for variable v of cell c.
+  double limited_increment(double delta, double bound, int v, mesh::Index c) const;
+  static Vec3 velocity_difference(const PrimitiveArray& w, const PrimitiveArray& minus) {
+    return {w[1] - minus[1], w[2] - minus[2], w[3] - minus[3]};
+  }
   void limit_cells();  // cell_phi_ from cell_w_ and node_w_
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there

@@ -175,6 +175,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.limiter_k = f["limiter_k"];
   c.flow.density_fade = f["density_fade"];
   c.flow.limiter_scope = f["limiter_scope"];
+  c.flow.velocity_limiting = f["velocity_limiting"];
   c.flow.cfl = f["cfl"];
   const J& st = r["steady"];
   c.steady.max_iterations = st["max_iterations"];

@@ -37,7 +37,7 @@ struct Case {
   } mesh;
   struct Flow {
     double mach, gamma, alpha_deg;
-    std::string reference_velocity, flux, limiter, limiter_scope;
+    std::string reference_velocity, flux, limiter, limiter_scope, velocity_limiting;
     double limiter_k;
     double density_fade;
     int order;

@@ -141,6 +141,11 @@ std::vector<SchemaKey> build() {
              "Where the limiter bounds the increments: each face against its neighbour (the note's "
              "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "
              "neighbours' range (Barth & Jespersen; Venkatakrishnan's original form)"),
+      choice("flow.velocity_limiting", "components", {"components", "vector"},
+             "How the limiter treats the velocity: each Cartesian component as a variable (the "
+             "note's eqs. 10-12), or as one vector with one factor from its increment's length, "
+             "so that the scheme does not depend on the mesh's axes (a free run, whose mesh turns, "
+             "and a sweep, whose stream turns, then solve the same problem)"),
       num("flow.density_fade", 0.0, 0, 1,
           "Reconstruction faded to first order where the density is below this fraction of the "
           "free stream's (full second order above 2.5 times it; 0: off): the near vacuum behind a "

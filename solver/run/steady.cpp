@@ -22,6 +22,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.limiter_k = c.flow.limiter_k;
   cfg.density_fade = c.flow.density_fade;
   cfg.cell_limiter = c.flow.limiter_scope == "cell";
+  cfg.vector_limiter = c.flow.velocity_limiting == "vector";
   return cfg;
 }
 
