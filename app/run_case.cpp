@@ -374,12 +374,16 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
         const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
           history.write(h);
-          if (h.iteration % 500 == 1)
+          if (h.iteration % 500 == 1 || h.linear_iterations > 0)  // (every Newton step)
             std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
                       << std::setprecision(3) << h.residual_rho << std::defaultfloat
-                      << std::setprecision(6) << "  CA " << h.ca << "  CN " << h.cn << "  Cm " << h.cm
-                      << "  first-order cells " << h.first_order_cells << " (new " << h.fallback_cells
-                      << ")  vacuum fixes " << h.vacuum_cells
+                      << std::setprecision(h.linear_iterations > 0 ? 12 : 6) << "  CA " << h.ca << "  CN " << h.cn
+                      << "  Cm " << h.cm << std::setprecision(6) << "  first-order cells " << h.first_order_cells
+                      << " (new " << h.fallback_cells << ")  vacuum fixes " << h.vacuum_cells
+                      << (h.linear_iterations > 0 ? "  Newton: GMRES " + std::to_string(h.linear_iterations) +
+                                                        ", CFL " + std::to_string(h.cfl) + ", " +
+                                                        std::to_string(h.seconds) + " s"
+                                                  : "")
                       << "\n" << std::flush;
         });
         history.close(dir + "/history.csv");

@@ -21,6 +21,7 @@ add_library(ft_core
   time/lu_sgs.cpp
   motion/spring_analogy.cpp
   motion/ale_geometry.cpp
+  run/newton_krylov.cpp
   run/steady.cpp
   run/unsteady.cpp
 )

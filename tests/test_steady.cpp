@@ -56,3 +56,52 @@ TEST(Steady, LuSgsReachesTheFourStageSchemesStateInFewerIterations) {
   EXPECT_NEAR(lu.loads.cn, rk.loads.cn, 1e-8);
   EXPECT_GT(std::abs(rk.loads.cn), 1e-3);  // the walls carry a load: the state is not the free stream
 }
+
+namespace {
+run::SteadyResult solve_case(const std::string& steady_keys, const std::string& flow_keys, std::vector<flow::State>& q) {
+  const io::Case c = io::parse_case(R"({"name": "channel", "geometry": {"body": "capsule"},
+      "mesh": {"level": "coarse"}, "flow": {"mach": 2.0, "alpha_deg": 5.0, "reference_velocity": "freestream", )" +
+                                        flow_keys + R"(}, "steady": {"max_iterations": 20000, "cm_window": 1000000, )" +
+                                        steady_keys + "}}",
+                                    "test_steady");
+  static const mesh::TetMesh m = channel();
+  flow::Residual residual(m, run::flow_config_from_case(c));
+  q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
+  return run::solve_steady(residual, q, c);
+}
+
+double largest_relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b) {
+  double diff = 0, scale = 0;
+  for (size_t c = 0; c < a.size(); ++c)
+    for (int k = 0; k < 5; ++k) diff = std::max(diff, std::abs(a[c][k] - b[c][k])), scale = std::max(scale, std::abs(a[c][k]));
+  return diff / scale;
+}
+}  // namespace
+
+// Newton-Krylov steps reach LU-SGS's converged state, in a fraction of its iterations, and at
+// second order with Venkatakrishnan's limiter live (never frozen) the residual still falls to
+// machine level: the scheme is differentiable enough for Newton's method.
+TEST(Steady, NewtonKrylovConvergesToMachineLevel) {
+  std::vector<flow::State> q_lu, q_nk;
+  const std::string first = R"("order": 1)";
+  const run::SteadyResult lu = solve_case(R"("solver": "lu_sgs", "residual_orders": 11, "first_order_iterations": 0)", first, q_lu);
+  const run::SteadyResult nk = solve_case(R"("solver": "newton", "residual_orders": 11, "first_order_iterations": 0)", first, q_nk);
+  std::cout << "first order: LU-SGS " << lu.iterations << " iterations, Newton-Krylov " << nk.iterations
+            << " (" << nk.seconds << " s), largest difference " << largest_relative_difference(q_lu, q_nk) << "\n";
+  EXPECT_EQ(nk.stopped_by, "residual");
+  EXPECT_LT(largest_relative_difference(q_lu, q_nk), 1e-9);
+  EXPECT_LT(4 * nk.iterations, lu.iterations);
+
+  const std::string second = R"("order": 2, "limiter": "venkatakrishnan", "limiter_scope": "cell", "velocity_limiting": "vector")";
+  std::vector<flow::State> q2;
+  const run::SteadyResult nk2 = solve_case(
+      R"("solver": "newton", "residual_orders": 10, "first_order_iterations": 50, "freeze_limiter_after": 0)", second, q2);
+  std::cout << "second order, Venkatakrishnan live: Newton-Krylov " << nk2.iterations << " iterations, "
+            << nk2.residual_drop_orders << " orders, " << nk2.seconds << " s\n";
+  for (const auto& h : nk2.history)
+    if (h.linear_iterations > 0)
+      std::cout << "  it " << h.iteration << " res " << h.residual_rho << " CN " << h.cn << " GMRES " << h.linear_iterations
+                << " CFL " << h.cfl << "\n";
+  EXPECT_EQ(nk2.stopped_by, "residual");
+  EXPECT_GE(nk2.residual_drop_orders, 10.0);
+}

@@ -18,7 +18,7 @@ std::string limiter_name(const std::string& l) {
 }
 
 std::string solver_name(const std::string& s) {
-  return s == "lu_sgs" ? "LU-SGS" : s == "rk4" ? "four-stage" : s;
+  return s == "lu_sgs" ? "LU-SGS" : s == "rk4" ? "four-stage" : s == "newton" ? "LU-SGS, then Newton-Krylov" : s;
 }
 
 std::string flux_name(const std::string& f) {
@@ -206,7 +206,7 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
   if (st.is_object()) {
     Section ss{mode == "fixed" ? "Steady solution" : "Steady start", {}, ""};
     // steady.cfl 0: flow.cfl for rk4, 10 for lu_sgs (the schema's default rule)
-    const bool lu = v(sc, "solver") == "lu_sgs";
+    const bool lu = v(sc, "solver") == "lu_sgs" || v(sc, "solver") == "newton";
     const std::string cfl = number(sc, "cfl") > 0 ? v(sc, "cfl") : lu ? "10" : v(f, "cfl");
     ss.rows = {{"solver", (lu ? "LU-SGS (implicit), CFL " : v(sc, "solver") == "rk4" ? "four-stage with local steps, CFL " : v(sc, "solver") + ", CFL ") + cfl, ""},
                {"iterations", v(st, "iterations") + " (at most " + v(sc, "max_iterations") + ")", ""},

@@ -123,6 +123,7 @@ class Residual {
   // falling where the minmod switch would otherwise chatter (a stall at two to three orders).
   void freeze_limiter();
   bool limiter_frozen() const { return freeze_state_ == Freeze::Frozen; }
+  bool limiter_recording() const { return freeze_state_ == Freeze::Recording; }
   // Back to the live limiter: a time-accurate run after a steady start (its shocks move).
   void unfreeze_limiter() { freeze_state_ = Freeze::Off; }
 

@@ -187,6 +187,9 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];
   c.steady.solver = st["solver"];
   c.steady.cfl = st["cfl"];
+  c.steady.newton_after_orders = st["newton_after_orders"];
+  c.steady.linear_iterations = st["linear_iterations"];
+  c.steady.linear_tolerance = st["linear_tolerance"];
   c.steady.start_from = st["start_from"].is_null() ? "" : st["start_from"].get<std::string>();
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];

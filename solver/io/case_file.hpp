@@ -51,9 +51,11 @@ struct Case {
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;
-    std::string solver;  // "rk4" or "lu_sgs"
+    std::string solver;  // "rk4", "lu_sgs" or "newton"
     double cfl;          // 0: flow.cfl for rk4, 10 for lu_sgs
     std::string start_from;  // empty: solve the steady start
+    double newton_after_orders, linear_tolerance;  // "newton": run/newton_krylov.hpp
+    int linear_iterations;
   } steady;
   struct Dynamics {
     std::string mode;

@@ -162,10 +162,19 @@ std::vector<SchemaKey> build() {
               "A second-order steady run starts with this many first-order iterations"),
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
               "Iterations after which a second-order steady run freezes its limiter (0: never)"),
-      choice("steady.solver", "rk4", {"rk4", "lu_sgs"},
-             "Steady iterations: the four-stage scheme with local steps (the note's), or matrix-free "
+      choice("steady.solver", "rk4", {"rk4", "lu_sgs", "newton"},
+             "Steady iterations: the four-stage scheme with local steps (the note's), matrix-free "
              "LU-SGS with larger local steps (the same converged state; the motion's start in fewer "
-             "iterations)"),
+             "iterations), or LU-SGS then Jacobian-free Newton-Krylov steps (GMRES preconditioned by "
+             "LU-SGS, the CFL number growing as the residual falls: converges to machine level where "
+             "the residual is differentiable)"),
+      num("steady.newton_after_orders", 2.0, 0, 16,
+          "steady.solver newton: LU-SGS iterations until the density residual has fallen this many "
+          "orders (at second order, the limiter not being frozen in that iteration), Newton steps after"),
+      integer("steady.linear_iterations", 60, 1, 100000, "steady.solver newton: most GMRES iterations of a Newton step"),
+      num("steady.linear_tolerance", 0.01, 0, 1,
+          "steady.solver newton: a Newton step's GMRES stops when its (preconditioned) residual has "
+          "fallen by this factor", kExclusive),
       num("steady.cfl", 0.0, 0, 1e6, "CFL number of the steady iterations (0: flow.cfl for rk4, 10 for lu_sgs)"),
       integer("steady.history_every", 10, 1, 1000000, "Iterations between history rows"),
       optional_text("steady.start_from",

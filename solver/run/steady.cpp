@@ -5,8 +5,10 @@
 #include <cmath>
 #include <array>
 #include <deque>
+#include <iostream>
 #include <optional>
 
+#include "newton_krylov.hpp"
 #include "time/lu_sgs.hpp"
 #include "time/runge_kutta.hpp"
 
@@ -46,7 +48,13 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   timestep::RungeKutta4 rk(residual);
   std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
   // LU-SGS (time/lu_sgs.hpp) with no physical term: R* = R, the diagonal V / dtau + 1/2 sum lambda.
-  const bool lu_sgs = c.steady.solver == "lu_sgs";
+  const bool newton_solver = c.steady.solver == "newton";
+  const bool lu_sgs = c.steady.solver == "lu_sgs" || newton_solver;
+  std::optional<NewtonKrylov> newton;
+  bool newton_on = false;
+  double r_newton_start = 0, r_before = 0;
+  long newton_steps = 0;
+  std::vector<flow::State> q_before;
   std::optional<timestep::LuSgs> lu;
   std::vector<flow::State> r_lu, dq;
   std::vector<int32_t> lu_fallback_steps;
@@ -55,6 +63,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   };
   if (lu_sgs) {
     lu.emplace(residual);
+    if (newton_solver) newton.emplace(residual, *lu);
     r_lu.resize(q.size());
     dq.resize(q.size());
     lu_fallback_steps.assign(q.size(), 0);
@@ -70,21 +79,53 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (order == 2 && c.steady.freeze_limiter_after > 0 && it == c.steady.freeze_limiter_after)
       residual.freeze_limiter();
     long fallback_cells = 0, vacuum_cells = 0;
-    double r = 0;
+    int linear_iterations = 0;
+    double r = 0, step_cfl = cfl;
     if (lu_sgs) {
       residual.evaluate(q, {}, r_lu);
       r = rms_density_residual(m, r_lu);
-      lu->solve(q, r_lu, {}, m.volume, 0.0, cfl, dq);
-      lu->apply(q, dq, it, vacuum_fix);
+      // A Newton step that raised the residual tenfold (or to NaN), or twenty that did not lower it
+      // an order: back to LU-SGS (from the state before the step).
+      const bool diverged = newton_on && !(r <= 10.0 * r_before);
+      const bool stalled = newton_on && newton_steps >= 20 && !(r <= 0.1 * r_newton_start);
+      if (diverged || stalled) {
+        std::cout << "  Newton-Krylov at alpha " << c.flow.alpha_deg << " deg: "
+                  << (diverged ? "the residual rose from " + std::to_string(r_before) + " to " + std::to_string(r)
+                               : "the residual is " + std::to_string(r) + " after " + std::to_string(newton_steps) +
+                                     " steps from " + std::to_string(r_newton_start))
+                  << " (iteration " << it << "); back to LU-SGS" << (diverged ? " from the state before" : "") << "\n";
+        if (diverged) q = q_before;
+        newton_on = false;
+        newton.reset();
+        residual.evaluate(q, {}, r_lu);
+        r = rms_density_residual(m, r_lu);
+      }
+      const bool second_order = residual.config().order == order && !residual.limiter_recording();
+      if (newton && !newton_on && second_order && it > 0 && std::log10(r_first / r) >= c.steady.newton_after_orders)
+        newton_on = true, r_newton_start = r;
+      if (newton_on) {
+        // Switched evolution relaxation: the CFL number grows as the residual falls.
+        step_cfl = std::min(1e12, cfl * r_newton_start / r);
+        const NewtonStep s = newton->step(q, r_lu, step_cfl, c.steady.linear_tolerance, c.steady.linear_iterations, dq);
+        linear_iterations = s.linear_iterations;
+        q_before = q, r_before = r;
+        ++newton_steps;
+        // LU-SGS's per-cell relaxation and admissibility, but no cell held at first order: a
+        // held cell changes the operator that the Newton steps solve.
+        lu->apply(q, dq, it, vacuum_fix);
+      } else {
+        lu->solve(q, r_lu, {}, m.volume, 0.0, cfl, dq);
+        lu->apply(q, dq, it, vacuum_fix);
+      }
       // Cells the update had to cut back are held at first order from now on, as in a dual-time
       // step, but not for the first-order start's transient, which is first order anyway.
       const auto& troubled = lu->troubled_cells();
-      if (!troubled.empty() && residual.config().order == order) {
+      if (!newton_on && !troubled.empty() && residual.config().order == order) {
         residual.set_fallback_cells(troubled, q);
         residual.end_fallback_step();
         for (mesh::Index k : troubled) ++lu_fallback_steps[size_t(k)];
       }
-      fallback_cells = long(troubled.size());
+      fallback_cells = newton_on ? 0 : long(troubled.size());
     } else {
       timestep::time_steps(residual, q, cfl, true, lambda, dt);
       rk.step(q, dt, it, /*local_steps=*/true);
@@ -101,15 +142,16 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
     const auto [lo, hi] = std::minmax_element(cm_window.begin(), cm_window.end());
     const bool in_band = long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm, residual.first_order_cells(),
-                         fallback_cells, vacuum_cells};
+                         fallback_cells, vacuum_cells, linear_iterations, step_cfl, seconds};
     out.total_fallback_cells += fallback_cells;
     out.total_vacuum_cells += vacuum_cells;
     if (fallback_cells + vacuum_cells > 0) out.last_fallback_iteration = it + 1;
     const bool second_order_now = residual.config().order == order;
     const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
     const bool last_by_cm = second_order_now && in_band;
-    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm) {
+    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm || linear_iterations > 0) {
       out.history.push_back(row);
       if (progress) progress(row);
     }

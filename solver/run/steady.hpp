@@ -2,7 +2,10 @@
 // A steady solution at a fixed angle of attack (free stream rotated, mesh fixed): four-stage
 // Runge-Kutta with local time steps (steady.solver "rk4", the note's), or matrix-free LU-SGS
 // (time/lu_sgs.hpp with no physical term; "lu_sgs": the same converged state in fewer, cheaper
-// iterations), from the given start (e.g. the free stream), until the density residual has
+// iterations), or LU-SGS until the residual has fallen steady.newton_after_orders and then
+// Newton-Krylov steps ("newton": run/newton_krylov.hpp; a step that raises the residual tenfold
+// hands back to LU-SGS, with a message naming the angle and the residual),
+// from the given start (e.g. the free stream), until the density residual has
 // fallen steady.residual_orders orders, or Cm has stayed within steady.cm_tolerance for
 // steady.cm_window iterations (the criterion for when the limiter stalls the residual; a
 // symmetric body at zero incidence, whose Cm is zero from the start, switches it off with a
@@ -24,6 +27,9 @@ struct HistoryRow {
   long first_order_cells;  // cells held at first order by the positivity fallback
   long fallback_cells;     // cells the fallback fired in during this step
   long vacuum_cells;    // cells set to the vacuum state in this step
+  int linear_iterations = 0;  // a Newton step (steady.solver "newton"): its GMRES iterations
+  double cfl = 0;             // ... and its pseudo-time CFL number
+  double seconds = 0;         // wall time since the solve began
 };
 
 struct SteadyResult {

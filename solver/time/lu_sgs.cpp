@@ -15,7 +15,7 @@ constexpr double kCollapse = 0.5;  // an update asking for more than half a cell
 
 LuSgs::LuSgs(const flow::Residual& residual)
     : residual_(residual), face_lambda_(size_t(residual.mesh().n_faces())),
-      diagonal_(size_t(residual.mesh().n_cells())),
+      diagonal_(size_t(residual.mesh().n_cells())), lambda_sum_(size_t(residual.mesh().n_cells())),
       fraction_(size_t(residual.mesh().n_cells())), fixed_(size_t(residual.mesh().n_cells())),
       troubled_flag_(size_t(residual.mesh().n_cells())) {}
 
@@ -44,6 +44,7 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
   for (mesh::Index c = 0; c < nc; ++c) {
     double sum = 0;
     for (mesh::Index f : m.cell_faces[c]) sum += face_lambda_[f];
+    lambda_sum_[c] = sum;
     diagonal_[c] = sum * (1.0 / cfl + 0.5) + a0_over_dt * volume[c];
   }
   // 1/2 (dF_j - lambda_f dQ_j) over the faces of cell i whose neighbour j passes `take`.

@@ -57,11 +57,15 @@ class LuSgs {
   // cell next to the leeward afterbody drain its mass at constant pressure (coarse capsule at
   // 24 deg), which the relaxation only slows down; the caller holds them at first order.
   const std::vector<mesh::Index>& troubled_cells() const { return troubled_; }
+  // Per cell, sum over its faces of lambda_f |S_f| at the last solve()'s state: V_i / dtau_i is
+  // this over the CFL number (the pseudo-time term of a Newton step, run/newton_krylov.hpp).
+  const std::vector<double>& lambda_sums() const { return lambda_sum_; }
 
  private:
   const flow::Residual& residual_;
   std::vector<double> face_lambda_;  // lambda_f |S_f|
   std::vector<double> diagonal_;
+  std::vector<double> lambda_sum_;
   std::vector<double> fraction_;   // apply(): the part of each cell's update taken (0: fixed_)
   std::vector<flow::State> fixed_;  // apply(): a vacuum cell's fixed state
   std::vector<char> troubled_flag_;  // apply(): per cell, whether it is one of troubled_cells()
