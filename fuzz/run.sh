@@ -3,6 +3,10 @@
 # cases/, small valid meshes and a real checkpoint (each target's --make-seed), a hand-written
 # Gmsh file (tests/data/fuzz_seeds/). Prints and writes BUILD/fuzz_report.md: executions and crashes per
 # target; exit 1 if any target crashed (its reproducer is saved under BUILD/fuzz_artifacts/).
+# The .vtu and .msh readers run VTK's and Gmsh's in a child process (io/isolated_reader.hpp): a
+# crash of the library there is an error of the read, not of the target, but the child's copy of
+# libFuzzer still saves the input; those are counted as contained and moved to
+# BUILD/fuzz_artifacts/contained/.
 # Usage: fuzz/run.sh BUILD SECONDS
 set -u
 build="$1"; seconds="$2"
@@ -10,8 +14,8 @@ src="$(cd "$(dirname "$0")/.." && pwd)"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} LSAN_OPTIONS="suppressions=$src/tests/lsan.supp"
 report="$build/fuzz_report.md"
-mkdir -p "$build/fuzz_artifacts"
-printf '| target | seconds | executions | executions/s | crashes |\n|---|---|---|---|---|\n' >"$report"
+mkdir -p "$build/fuzz_artifacts/contained"
+printf '| target | seconds | executions | executions/s | crashes | library crashes contained |\n|---|---|---|---|---|---|\n' >"$report"
 crashed=0
 for t in fuzz_case_file fuzz_native_mesh fuzz_vtu_mesh fuzz_gmsh_mesh fuzz_checkpoint; do
   exe="$build/bin/$t"; corpus="$build/fuzz_corpus/$t"
@@ -31,7 +35,12 @@ for t in fuzz_case_file fuzz_native_mesh fuzz_vtu_mesh fuzz_gmsh_mesh fuzz_check
   [ -n "$execs" ] || execs=$(grep -oE '^#[0-9]+' "$log" | tail -n 1 | tr -d '#')
   n=$([ "$rc" = 0 ] && echo 0 || echo 1)
   crashed=$((crashed + n))
-  printf '| %s | %s | %s | %s | %s |\n' "$t" "$seconds" "${execs:-?}" "$(( ${execs:-0} / seconds ))" "$n" >>"$report"
+  contained=0
+  if [ "$rc" = 0 ]; then
+    contained=$(find "$build/fuzz_artifacts" -maxdepth 1 -name "$t-crash-*" | wc -l)
+    find "$build/fuzz_artifacts" -maxdepth 1 -name "$t-crash-*" -exec mv -t "$build/fuzz_artifacts/contained" {} +
+  fi
+  printf '| %s | %s | %s | %s | %s | %s |\n' "$t" "$seconds" "${execs:-?}" "$(( ${execs:-0} / seconds ))" "$n" "$contained" >>"$report"
   [ "$rc" = 0 ] || { echo "$t: crashed (exit $rc); see $log"; grep -m3 -E 'ERROR|runtime error|SUMMARY' "$log"; }
 done
 cat "$report"

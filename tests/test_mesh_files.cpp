@@ -205,6 +205,15 @@ TEST(GmshMesh, ReaderCrashIsAClearError) {
   EXPECT_NE(e.find("Gmsh's reader crashed on it"), std::string::npos) << e;
 }
 
+// A native mesh with no nodes, cells or faces (found by fuzz_native_mesh: the empty arrays were
+// copied from a null pointer, undefined behaviour that UBSan reports): a clear error.
+TEST(NativeMesh, EmptyMeshIsAClearError) {
+  const std::string path = (temp_dir() / "empty.ftm").string();
+  io::write_native_mesh(path, mesh::RawMesh{});
+  const std::string e = error_reading(path);
+  EXPECT_NE(e.find("empty.ftm"), std::string::npos) << e;
+}
+
 TEST(MeshFiles, UnknownExtensionIsNamed) {
   const fs::path path = temp_dir() / "mesh.stl";
   std::ofstream(path) << "solid x\n";

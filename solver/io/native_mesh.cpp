@@ -93,6 +93,7 @@ mesh::RawMesh parse_native_mesh(const std::vector<unsigned char>& buf, const std
   m.boundary_tags.resize(counts[2]);
   const unsigned char* p = buf.data() + kHeader;
   auto take = [&](void* dst, size_t bytes) {
+    if (bytes == 0) return;  // (an empty vector's data() may be null: memcpy must not see it)
     std::memcpy(dst, p, bytes);
     p += bytes;
   };
