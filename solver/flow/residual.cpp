@@ -125,7 +125,7 @@ void Residual::limit_cells() {
       const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
       const PrimitiveArray w = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
       for (int v = 0; v < 5; ++v) lo[v] = std::min(lo[v], w[v]), hi[v] = std::max(hi[v], w[v]);
-      radius = std::max(radius, velocity_difference(w, wc).norm());
+      if (vector) radius = std::max(radius, velocity_difference(w, wc).norm());
     }
     PrimitiveArray phi{1, 1, 1, 1, 1};
     for (int k = 0; k < 4; ++k) {
