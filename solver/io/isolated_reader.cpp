@@ -40,7 +40,11 @@ mesh::RawMesh read_mesh_isolated(const std::string& path, const std::string& for
   const std::string handover = make_handover_file();
   struct Remove {
     const std::string& p;
-    ~Remove() { std::error_code e; std::filesystem::remove(p, e); }
+    ~Remove() {  // (and the temporary of its atomic write, should the child die writing it)
+      std::error_code e;
+      std::filesystem::remove(p, e);
+      std::filesystem::remove(p + ".tmp", e);
+    }
   } remove{handover};
   int pipe_fd[2];
   if (::pipe(pipe_fd) != 0) return read(path);
