@@ -27,6 +27,9 @@ for t in fuzz_case_file fuzz_native_mesh fuzz_vtu_mesh fuzz_gmsh_mesh fuzz_check
     fuzz_checkpoint) "$exe" --make-seed "$corpus/run.ck" ;;
     *) cp "$src/tests/data/fuzz_seeds/$t"/* "$corpus/" ;;
   esac
+  # Inputs that once crashed a target (tests/data/fuzz_regressions/TARGET-*) start its corpus:
+  # libFuzzer runs the corpus first, so a regression is a crash before any new input.
+  for r in "$src/tests/data/fuzz_regressions/$t"-*; do [ -f "$r" ] && cp "$r" "$corpus/"; done
   log="$build/fuzz_$t.log"
   "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2560 -max_len=1048576 -print_final_stats=1 \
     -artifact_prefix="$build/fuzz_artifacts/$t-" "$corpus" >"$log" 2>&1

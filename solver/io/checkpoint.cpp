@@ -103,7 +103,12 @@ CheckpointReader::CheckpointReader(std::string path) : path_(std::move(path)) {
 }
 
 std::vector<char> CheckpointReader::section(const std::string& name, size_t want, size_t unit) {
-  auto left = [&] { return end_ - uint64_t(in_.tellg()); };
+  // The bytes before the trailer from here: none if the stream failed or stands in the trailer
+  // (a corrupt length read there must not wrap round to a huge count).
+  auto left = [&]() -> uint64_t {
+    const std::streamoff at = in_.tellg();
+    return at < 0 || uint64_t(at) > end_ ? 0 : end_ - uint64_t(at);
+  };
   uint32_t n = 0;
   in_.read(reinterpret_cast<char*>(&n), sizeof n);
   if (!in_ || n > kMaxName || n > left())
