@@ -11,7 +11,7 @@
 #                Hours on 2 cores (the studies run many free oscillations to trim), so it resumes: a step that
 #                finished in an earlier call with the same binary, case files and command line is
 #                kept, and the studies keep their finished members. make verify FRESH=1: from nothing.
-#   make verify QUICK=1  the same on coarse meshes with short runs, under 15 minutes, in
+#   make verify QUICK=1  the same on coarse meshes with short runs, about 25 minutes, in
 #                reports/verify/quick/ (CI runs it)
 #   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
 #                mesher, command-line and verification ones (minutes each in Debug)

@@ -1,6 +1,7 @@
 #include "run_case.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -68,6 +69,33 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
                    {"p_over_p_inf", w.p / fs.pressure()}, {"mach", mach}});
   }
   out["fallback_cells_most"] = top;
+}
+
+// Where the steady residual lives: its density component per unit volume in each cell (for
+// fields.vtu), the largest cells and how few cells hold 90 % of its square (printed and kept).
+std::vector<double> density_residual_summary(const mesh::TetMesh& m, flow::Residual& residual,
+                                             const std::vector<flow::State>& q, nlohmann::ordered_json& out) {
+  std::vector<flow::State> r(q.size());
+  residual.evaluate(q, {}, r);
+  std::vector<double> rho(q.size());
+  double total = 0;
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) rho[c] = r[c][0] / m.volume[c], total += rho[c] * rho[c];
+  std::vector<mesh::Index> order(q.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](mesh::Index a, mesh::Index b) { return std::abs(rho[a]) > std::abs(rho[b]); });
+  long cells_90 = 0;
+  for (double part = 0; cells_90 < m.n_cells() && part < 0.9 * total; ++cells_90) part += rho[order[cells_90]] * rho[order[cells_90]];
+  std::cout << "  density residual: 90 % of its square in " << cells_90 << " of " << m.n_cells() << " cells; largest:\n";
+  nlohmann::ordered_json top = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < std::min<size_t>(3, order.size()); ++i) {
+    const mesh::Index c = order[i];
+    const auto& x = m.cell_centroid[c];
+    std::cout << "    cell " << c << " at (" << x.x() << ", " << x.y() << ", " << x.z() << "): " << rho[c] << "\n";
+    top.push_back({{"cell", c}, {"x", {x.x(), x.y(), x.z()}}, {"density_residual", rho[c]}});
+  }
+  out["residual_cells_90_percent"] = cells_90;
+  out["residual_largest"] = top;
+  return rho;
 }
 
 // The total enthalpy's deviation from the free stream's (flow/total_enthalpy.hpp): printed and
@@ -348,11 +376,13 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         run_motion(c, residual, moving, q, dir, s, true);
         throw Done{};
       }
-      // The steady start's fields and body surface (taken or solved).
+      // The steady start's fields and body surface (taken or solved), and where its residual is.
+      nlohmann::ordered_json residual_where;
       auto write_start_fields = [&](const std::vector<int32_t>& fallback_steps) {
         std::vector<double> p_wall;
+        const std::vector<double> rho_residual = density_residual_summary(m, residual, q, residual_where);
         residual.boundary_pressure(q, p_wall);
-        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps);
+        io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps, &rho_residual);
         io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
       };
       const std::string fingerprint = steady_fingerprint(c, m.n_cells());
@@ -401,6 +431,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
         save_steady_start(dir + "/steady_start.bin", fingerprint, q, residual, s["steady"], r.fallback_steps);
       }
+      for (const auto& [key, value] : residual_where.items()) s["steady"][key] = value;
       s["steady"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
       s["steady"]["first_order_cells"] = residual.first_order_cells();
       const bool capped = s["steady"]["stopped_by"] == "max_iterations";

@@ -69,6 +69,7 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
     const mesh::TetMesh turned = turn == "stream" ? mesh::TetMesh{} : turned_mesh(c, m0, turn, theta);
     const mesh::TetMesh& m = turn == "stream" ? m0 : turned;
     flow::Residual residual(m, run::flow_config_from_case(ca));
+    residual.set_body_rotation(motion::pitch_rotation(theta));  // (the body's axes, for the limiter)
     if (q.empty() || impulsive) q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
     run::SteadyResult r;
     try {

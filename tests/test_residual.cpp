@@ -258,12 +258,12 @@ TEST(Limiter, CellScopeKeepsTheCellsAheadOfAJumpFromExpanding) {
 }
 
 // The scheme commutes with a rigid rotation of the whole problem when the velocity is limited as
-// a vector: the residual of a rough state (a density jump, a swirl, random noise, so that every
+// a vector, or by components in the body's axes (which turn with the problem): the residual of a rough state (a density jump, a swirl, random noise, so that every
 // limiter is active) with the stream turned by alpha on a mesh, against the residual of the same
 // problem turned back by alpha (the mesh rotated, the stream along x, the velocities rotated),
 // rotated forward again. Limited component by component in the mesh's axes (the negative
 // control) the two differ in the limiter's switches: by orders of magnitude more than round-off.
-TEST(Limiter, VectorVelocityLimitingCommutesWithARotation) {
+TEST(Limiter, VelocityLimitingCommutesWithARotation) {
   mesh::BoxMeshSpec spec;
   spec.nx = spec.ny = spec.nz = 6;
   spec.perturbation = 0.3;
@@ -293,13 +293,16 @@ TEST(Limiter, VectorVelocityLimitingCommutesWithARotation) {
     w.u = turn.transpose() * w.u;
     q_back[c] = cfg.gas.conserved(w);
   }
-  auto deviation = [&](flow::Limiter limiter, bool cell_scope, bool vector) {
+  enum class Velocity { Components, Vector, BodyAxes };
+  auto deviation = [&](flow::Limiter limiter, bool cell_scope, Velocity velocity) {
     flow::FlowConfig a = cfg, b = cfg;
     a.limiter = b.limiter = limiter;
     a.cell_limiter = b.cell_limiter = cell_scope;
-    a.vector_limiter = b.vector_limiter = vector;
+    a.vector_limiter = b.vector_limiter = velocity == Velocity::Vector;
+    a.body_axes_limiter = b.body_axes_limiter = velocity == Velocity::BodyAxes;
     b.free_stream = {4.0, 0.0, "freestream", cfg.gas};
     flow::Residual ra(m, a), rb(m_back, b);
+    rb.set_body_rotation(turn.transpose());  // the body turned back with the problem
     std::vector<flow::State> r(q.size()), r_back(q.size());
     ra.evaluate(q, {}, r);
     rb.evaluate(q_back, {}, r_back);
@@ -313,13 +316,17 @@ TEST(Limiter, VectorVelocityLimitingCommutesWithARotation) {
   };
   for (auto limiter : {flow::Limiter::Minmod, flow::Limiter::Venkatakrishnan})
     for (bool cell_scope : {false, true}) {
-      const double vector = deviation(limiter, cell_scope, true), components = deviation(limiter, cell_scope, false);
+      const double vector = deviation(limiter, cell_scope, Velocity::Vector),
+                   body = deviation(limiter, cell_scope, Velocity::BodyAxes),
+                   components = deviation(limiter, cell_scope, Velocity::Components);
       std::cout << (cell_scope ? "cell" : "face") << " scope, " << (limiter == flow::Limiter::Minmod ? "minmod" : "Venkatakrishnan")
-                << ": relative deviation " << vector << " (vector), " << components << " (components)\n";
+                << ": relative deviation " << vector << " (vector), " << body << " (body axes), " << components
+                << " (components)\n";
       EXPECT_LT(vector, 1e-13) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
-      EXPECT_GT(components, 1e3 * vector) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
+      EXPECT_LT(body, 1e-13) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
+      EXPECT_GT(components, 1e3 * std::max(vector, body)) << (cell_scope ? "cell" : "face") << " scope, limiter " << int(limiter);
     }
-  EXPECT_LT(deviation(flow::Limiter::None, false, false), 1e-13);  // no limiter: nothing depends on the axes
+  EXPECT_LT(deviation(flow::Limiter::None, false, Velocity::Components), 1e-13);  // no limiter: nothing depends on the axes
 }
 
 TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {

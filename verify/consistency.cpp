@@ -3,8 +3,11 @@
 //   free oscillation with the whole mesh turning rigidly (no deformation: the reference),
 //   the force-measuring method: steady Cm at the free run's trim rounded to the degree and one
 //     degree either side of it, the zero of Cm by linear interpolation between the bracketing pair.
-// Required: free (springs) within 0.1 deg of the static trim, and within 0.05 deg of the rigid
-// mode. The free runs are the note case 3's, read from cases/note_case3.json (Venkatakrishnan's
+// Required: free (springs) within 0.01 deg of the static trim and of the rigid mode, and the free
+// run's end state, reconverged as a steady problem on its final mesh at rest, with |Cm| <= 1e-6
+// (the run rests in a steady flow, at its trim), and the same flow at that angle from the end state
+// and from the free stream (Cm within 1e-8: one discrete answer, not a second stationary flow the
+// run's path led to). The free runs are the note case 3's, read from cases/note_case3.json (Venkatakrishnan's
 // limiter cell by cell, the density fade, LU-SGS pseudo-time iterations, dt 0.2, the springs with
 // a rigid core of 1 D about the centre of gravity, the settling band: alpha within 0.1 deg over 20
 // time units, the trim angle its mean there; eq. 13 stops runs mid-swing), with the level, the
@@ -19,6 +22,7 @@
 
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
+#include "motion/rigid_motion.hpp"
 #include "run/static_trim.hpp"
 #include "run/steady.hpp"
 #include "run/unsteady.hpp"
@@ -26,9 +30,82 @@
 
 namespace ft::verify {
 
+namespace {
+// Steady iterations for reconverging a free run's end state, and the band of Cm that ends them
+// (tighter than the Cm differences the check compares).
+constexpr long kReconvergeIterations = 3000;
+constexpr double kReconvergeCmBand = 1e-10;
+
+// Is the flow a free run rests in the steady flow at its final angle, and the one a static
+// solution from the free stream finds there? Three steady solves at the final angle alpha_end,
+// the limiter live in each (as in the run's pseudo-time iterations):
+//   on the run's final mesh at rest (the stream at alpha_0), from the end state;
+//   on the unturned mesh with the stream turned to alpha_end, from the end state turned into its
+//     frame (what a sweep would find from that start);
+//   the same from the free stream (what a sweep finds).
+nlohmann::ordered_json end_state(const io::Case& run_case, const mesh::TetMesh& m0, const mesh::TetMesh& m_end,
+                                 const std::vector<flow::State>& q_end, double alpha_end) {
+  io::Case c = run_case;
+  c.dynamics.mode = "fixed";
+  c.steady.freeze_limiter_after = 0;
+  c.steady.max_iterations = kReconvergeIterations;
+  c.steady.residual_orders = 12;
+  c.steady.cm_tolerance = kReconvergeCmBand;
+  const double theta = (alpha_end - run_case.flow.alpha_deg) * M_PI / 180.0;
+  nlohmann::ordered_json out{{"alpha_deg", alpha_end}};
+  std::vector<flow::State> q_solved;  // the last solve's state
+  auto solve = [&](const std::string& key, const std::string& what, const mesh::TetMesh& m, const io::Case& cs,
+                   std::vector<flow::State> q, double turn) {
+    flow::Residual residual(m, run::flow_config_from_case(cs));
+    residual.set_body_rotation(motion::pitch_rotation(turn));
+    const run::SteadyResult r = run::solve_steady(residual, q, cs);
+    const double r_start = r.history.empty() ? NAN : r.history.front().residual_rho;
+    const double r_end = r.history.empty() ? NAN : r.history.back().residual_rho;
+    out[key] = {{"cm", r.loads.cm}, {"iterations", r.iterations}, {"residual_start", r_start},
+                {"residual_end", r_end}, {"stopped_by", r.stopped_by}};
+    std::cout << "  " << what << ": Cm " << std::setprecision(10) << r.loads.cm << std::setprecision(4) << " after "
+              << r.iterations << " iterations (" << r.stopped_by << "), density residual " << r_start << " -> " << r_end
+              << std::setprecision(6) << "\n" << std::flush;
+    q_solved = std::move(q);
+    return r.loads.cm;
+  };
+  io::Case reconverge = c;
+  reconverge.steady.first_order_iterations = 0;
+  out["cm"] = solve("final_mesh", "the end state reconverged on the run's final mesh", m_end, reconverge, q_end, theta);
+  io::Case turned = reconverge;
+  turned.flow.alpha_deg = alpha_end;
+  std::vector<flow::State> q_turned = q_end;
+  motion::turn_momentum(q_turned, motion::pitch_rotation(theta).transpose());
+  const double cm_unturned =
+      solve("unturned_mesh", "the end state on the unturned mesh, the stream turned", m0, turned, q_turned, 0.0);
+  const std::vector<flow::State> q_from_end = q_solved;
+  io::Case impulsive = c;
+  impulsive.flow.alpha_deg = alpha_end;
+  const flow::State q_inf = flow::Residual(m0, run::flow_config_from_case(impulsive)).config().free_stream.state();
+  const double cm_static = solve("from_free_stream", "the same angle from the free stream", m0, impulsive,
+                                 std::vector<flow::State>(size_t(m0.n_cells()), q_inf), 0.0);
+  out["cm_from_end_state_minus_from_free_stream"] = cm_unturned - cm_static;
+  // Where the two flows on the unturned mesh differ most: the pressure, relative to its largest.
+  const flow::Gas gas{c.flow.gamma};
+  double p_max = 0, dp = 0;
+  mesh::Index worst = 0;
+  for (mesh::Index k = 0; k < m0.n_cells(); ++k) {
+    const double pa = gas.pressure(q_from_end[k]), pb = gas.pressure(q_solved[k]);
+    p_max = std::max(p_max, std::abs(pb));
+    if (std::abs(pa - pb) > dp) dp = std::abs(pa - pb), worst = k;
+  }
+  const auto& x = m0.cell_centroid[worst];
+  out["pressure_difference"] = dp / p_max;
+  out["pressure_difference_cell"] = {{"cell", worst}, {"x", {x.x(), x.y(), x.z()}}};
+  std::cout << "  the two flows at " << alpha_end << " deg differ most in cell " << worst << " at (" << x.x() << ", "
+            << x.y() << ", " << x.z() << "): pressure by " << dp / p_max << " of its largest value\n";
+  return out;
+}
+}  // namespace
+
 nlohmann::ordered_json consistency(const Options& opt) {
   const std::string level = opt.level.empty() ? "medium" : opt.level;
-  const double tol_static = 0.1, tol_rigid = 0.05;
+  const double tol_static = 0.01, tol_rigid = 0.01, tol_end_cm = 1e-6, tol_unique_cm = 1e-8;
   // The note's case 3 as the case file has it (one place for its settings), on this level, with
   // the motion named and no output.
   const std::string case_path = validation_case("note_case3.json");
@@ -49,6 +126,7 @@ nlohmann::ordered_json consistency(const Options& opt) {
   std::vector<flow::State> q_start;
   nlohmann::ordered_json out{{"name", "consistency"}, {"level", level}, {"cells", m0.n_cells()}};
   double trim[2] = {NAN, NAN}, springs_final_alpha = NAN;
+  nlohmann::ordered_json reconverged;
   bool met_all = true;
   int k = 0;
   for (const std::string motion : {"springs", "rigid"}) {
@@ -65,6 +143,7 @@ nlohmann::ordered_json consistency(const Options& opt) {
       q = q_start;
     }
     const run::UnsteadyResult u = run::run_unsteady(residual, m, q, cm, nullptr);
+    if (motion == "springs") reconverged = end_state(cm, m0, m, q, u.alpha_deg);
     // Settled in the band, or at a stationary limit cycle (its mean; dynamics/limit_cycle.hpp).
     const bool cycling = u.stopped_by == "limit_cycle", met = u.stopped_by == "criterion" || cycling;
     met_all = met_all && met;
@@ -102,14 +181,22 @@ nlohmann::ordered_json consistency(const Options& opt) {
     if (const auto t = run::stable_trim_between(alphas[i], cms[i], alphas[i + 1], cms[i + 1])) trim_static = *t;
   const double d_static = std::abs(trim[0] - trim_static), d_rigid = std::abs(trim[0] - trim[1]);
   out["sweep"] = {{"alpha_deg", alphas}, {"cm", cms}, {"alpha_trim_deg", trim_static}};
+  out["end_state_reconverged"] = reconverged;
   out["free_minus_static_deg"] = trim[0] - trim_static;
   out["free_minus_rigid_deg"] = trim[0] - trim[1];
   out["tolerance_static_deg"] = tol_static;
   out["tolerance_rigid_deg"] = tol_rigid;
-  const bool passed = met_all && d_static <= tol_static && d_rigid <= tol_rigid;
+  out["tolerance_end_state_cm"] = tol_end_cm;
+  const double end_cm = reconverged.is_object() ? reconverged.value("cm", NAN) : NAN;
+  const double end_unique = reconverged.is_object() ? reconverged.value("cm_from_end_state_minus_from_free_stream", NAN) : NAN;
+  out["tolerance_end_state_unique_cm"] = tol_unique_cm;
+  const bool passed = met_all && d_static <= tol_static && d_rigid <= tol_rigid && std::abs(end_cm) <= tol_end_cm &&
+                      std::abs(end_unique) <= tol_unique_cm;
   out["passed"] = passed;
   std::cout << "  static trim " << trim_static << " deg; free - static " << trim[0] - trim_static << " deg (<= "
-            << tol_static << "), free - rigid " << trim[0] - trim[1] << " deg (<= " << tol_rigid << ")\n  "
+            << tol_static << "), free - rigid " << trim[0] - trim[1] << " deg (<= " << tol_rigid << "), the end state's Cm "
+            << end_cm << " reconverged (|Cm| <= " << tol_end_cm << "), from the end state - from the free stream "
+            << end_unique << " (<= " << tol_unique_cm << ")\n  "
             << (passed ? "PASSED" : "FAILED") << "\n";
   return out;
 }

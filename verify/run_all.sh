@@ -9,7 +9,7 @@
 #          studies run many free oscillations to trim, so it resumes: a step finished (exit 0) in an earlier
 #          call is kept if its record OUT/NAME.step names the same inputs (the binary's and the
 #          case files' sha256 and the command line), and the studies keep their finished members
-#   quick  coarse meshes and short runs: under 15 minutes on 2 cores (CI runs it); always recomputed
+#   quick  coarse meshes and short runs: about 25 minutes on 2 cores (CI runs it); always recomputed
 #   fresh  the full profile from nothing: its records, logs, studies and sweep go first
 set -uo pipefail
 exe=$(realpath "$1"); out=$(realpath -m "$2"); profile="${3:-full}"; fresh="${4:-}"
@@ -90,8 +90,9 @@ step() {
 
 if [ "$profile" = full ]; then
   description="The thresholds' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
-moving-mesh checks on the medium capsule (1000 steps), the consistency check on the medium mesh, the five \
-note cases, the initial-angle and mesh-sensitivity studies run to trim; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
+moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
+meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, steady flows to 10 orders from 15 to 30 deg \
+(coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
   step mms               "$exe" verify mms --json
   step freestream_fixed  "$exe" verify freestream-fixed --json
@@ -104,7 +105,14 @@ note cases, the initial-angle and mesh-sensitivity studies run to trim; the robu
   step gcl               "$exe" verify gcl --level coarse --json
   step deformation_limit "$exe" verify deformation-limit --json
   step temporal_order    "$exe" verify temporal-order --json
+  step consistency_coarse "$exe" verify consistency --level coarse --json
   step consistency       "$exe" verify consistency --json
+  step consistency_fine  "$exe" verify consistency --level fine --json
+  step frame_invariance  "$exe" verify frame-invariance --json
+  step uniqueness        "$exe" verify uniqueness --json
+  step uniqueness_medium "$exe" verify uniqueness --level medium --json
+  step steady_machine_level        "$exe" sweep cases/steady_machine_level.json --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level"
+  step steady_machine_level_medium "$exe" sweep cases/steady_machine_level.json --level medium --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level_medium"
   step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
   step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --json
   # Eight members of about equal length: two at a time on one thread each (the same bits as on
@@ -115,8 +123,8 @@ else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
 (3 % bound), the robustness check at 40 deg, the hardest start (at 0 deg the coarse mesh's flow does not settle), moving-mesh checks over 100 steps (their GCL residual is \
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
-time steps each from a 200-iteration start (no trim angles: those, the sphere, the consistency check and \
-the mesh study are in the full profile)."
+time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg (no trim angles: those, the \
+sphere, the consistency check and the mesh study are in the full profile)."
   step mms               "$exe" verify mms --level coarse --json
   step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
   step cone15            "$exe" verify cone15 --level coarse --json
@@ -126,6 +134,8 @@ the mesh study are in the full profile)."
   step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
   step deformation_limit "$exe" verify deformation-limit --level coarse --json
   step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
+  step frame_invariance  "$exe" verify frame-invariance --json
+  step uniqueness        "$exe" verify uniqueness --json
   step five_cases        "$exe" study cases/study_five_cases_quick.json --out "$out/five_cases" --json
   step initial_angles    "$exe" study cases/study_initial_angles_quick.json --out "$out/initial_angles" --json
 fi

@@ -6,7 +6,7 @@ namespace ft::verify {
 
 std::string validation_case(const std::string& name) { return std::string(FREETRIM_SOURCE_DIR) + "/cases/" + name; }
 
-std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency"}; }
+std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
@@ -19,6 +19,8 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "deformation-limit") return deformation_limit(opt);
   if (name == "temporal-order") return temporal_order(opt);
   if (name == "consistency") return consistency(opt);
+  if (name == "frame-invariance") return frame_invariance(opt);
+  if (name == "uniqueness") return uniqueness(opt);
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");

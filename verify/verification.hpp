@@ -31,5 +31,9 @@ nlohmann::ordered_json deformation_limit(const Options& opt);
 nlohmann::ordered_json temporal_order(const Options& opt);
 // Free-oscillation trim against the rigid-mesh mode and the force-measuring method.
 nlohmann::ordered_json consistency(const Options& opt);
+// One steady flow with the stream turned and with the mesh turned rigidly: the same to round-off.
+nlohmann::ordered_json frame_invariance(const Options& opt);
+// One angle's steady flow from four starts (free stream, 2 deg above and below, a free run): one Cm.
+nlohmann::ordered_json uniqueness(const Options& opt);
 
 }  // namespace ft::verify

@@ -37,7 +37,14 @@ json check_of(const std::string& log, const json& j) {
     for (const auto& [model, v] : models.items()) first[model] = at(v, "first_invalid_angle_deg");
     set("the note's model valid to >= 25 deg (first invalid angle per model)", first);
   } else if (n == "temporal-order") set("observed order >= 1.9", at(j, "observed_order"));
-  else if (n == "consistency") set("free - static <= 0.1 deg, free - rigid <= 0.05 deg", {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg")});
+  else if (n == "consistency") set("free - static <= 0.01 deg, free - rigid <= 0.01 deg, end state reconverged |Cm| <= 1e-6 and from the free stream within 1e-8",
+        {at(j, "free_minus_static_deg"), at(j, "free_minus_rigid_deg"), at(at(j, "end_state_reconverged"), "cm"),
+         at(at(j, "end_state_reconverged"), "cm_from_end_state_minus_from_free_stream")});
+  else if (n == "frame-invariance")
+    set("body axes: |dCm| <= 1e-9, fields <= 1e-8; mesh components (negative control) outside",
+        {at(at(j, "body_axes"), "cm_difference"), at(at(j, "body_axes"), "field_difference"),
+         at(at(j, "components"), "cm_difference"), at(at(j, "components"), "field_difference")});
+  else if (n == "uniqueness") set("Cm from four starts within 1e-8", at(j, "cm_spread"));
   else if (j.contains("study")) {  // the study states its criterion and verdict (app/study_verdict.hpp)
     c["passed"] = at(j, "passed") == true;
     set(at(j, "criterion").is_string() ? j["criterion"].get<std::string>() : "a study.json with its verdict",

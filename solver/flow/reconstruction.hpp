@@ -35,7 +35,9 @@
 // lets a cell ahead of a shock expand (flow/residual.hpp).
 // The note limits each primitive variable, the velocity's Cartesian components among them; the
 // limited scheme then depends on the mesh's axes (a rotated problem switches the limiter
-// elsewhere). FlowConfig::vector_limiter limits the velocity as one vector, with one factor for
+// elsewhere). FlowConfig::body_axes_limiter takes the components in the body's axes instead
+// (Residual::set_body_rotation), which turn with the body and with any rigid turn of the whole
+// problem. FlowConfig::vector_limiter limits the velocity as one vector, with one factor for
 // its three components: at cell scope the length of its increment against the radius of the ball
 // round u_i that holds the neighbours' velocities, max_j |u_j - u_i| (the vector form of Barth &
 // Jespersen's bound); at face scope against the part of u_j - u_i along the increment. Lengths and

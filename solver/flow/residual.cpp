@@ -71,6 +71,11 @@ void Residual::end_fallback_step() {
   fallback_now_.clear();
 }
 
+void Residual::set_body_rotation(const Eigen::Matrix3d& r) {
+  body_rotation_ = r;
+  body_turned_ = config_.body_axes_limiter && !r.isIdentity(0.0);
+}
+
 void Residual::set_order(int order) {
   config_.order = order;
   if (order == 2) {
@@ -95,6 +100,13 @@ void Residual::prepare(const std::vector<State>& q) {
   }
   nodal_.evaluate(cell_w_, node_w_);
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
+  if (body_turned_) {  // the velocities in the body's axes: u_body = R^T u (turned back on the faces)
+    const Eigen::Matrix3d to_body = body_rotation_.transpose();
+#pragma omp parallel for schedule(static)
+    for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) turn_velocity(to_body, cell_w_[c]);
+#pragma omp parallel for schedule(static)
+    for (mesh::Index n = 0; n < mesh_.n_nodes(); ++n) turn_velocity(to_body, node_w_[n]);
+  }
   if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) limit_cells();
 }
 
@@ -210,7 +222,7 @@ bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql
     return true;
   }
   const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
-  const PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);
+  PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);
   bool ok = wl[0] > 0.0 && wl[4] > 0.0;
   PrimitiveArray wr{};
   if (nb >= 0) {
@@ -221,6 +233,10 @@ bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql
     ql = q[o];
     if (nb >= 0) qr = q[nb];
     return false;
+  }
+  if (body_turned_) {  // back from the body's axes
+    turn_velocity(body_rotation_, wl);
+    if (nb >= 0) turn_velocity(body_rotation_, wr);
   }
   ql = to_conserved(config_.gas, wl);
   if (nb >= 0) qr = to_conserved(config_.gas, wr);

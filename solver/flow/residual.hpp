@@ -73,6 +73,11 @@ struct FlowConfig {
   // component by component in the mesh's axes, a free run (the mesh turns) and a sweep (the
   // stream turns) solve slightly different problems. false: component by component.
   bool vector_limiter = false;
+  // Component by component in the body's axes (Residual::set_body_rotation), which turn with the
+  // body: a free run and a sweep then limit the same components of the same flow, and a rigid
+  // turn of the whole problem (mesh, body and stream) leaves the scheme as it was. With the body
+  // unturned the body's axes are the mesh's, and the scheme is the note's bit for bit.
+  bool body_axes_limiter = false;
   // Exterior state for BoundaryKind::Exact, from the face centroid.
   std::function<State(const Vec3&)> exact;
   // Volume source (manufactured solutions): R_i -= S(x_i) V_i, S at the cell centroid
@@ -115,6 +120,10 @@ class Residual {
   void set_wall_motion(const std::vector<Vec3>* node_velocity) {
     if (node_velocity) nodal_.follow_mesh(*node_velocity);
   }
+  // The body turned by rotation r from the orientation it has in the mesh as built (the pitch:
+  // motion/rigid_motion.hpp): FlowConfig::body_axes_limiter limits the velocity's components in
+  // the axes r e_x, r e_y, r e_z. The identity (the default) for a body as meshed.
+  void set_body_rotation(const Eigen::Matrix3d& r);
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
   // Limiter freezing for steady runs: the next evaluate() records, per face side and variable,
@@ -153,7 +162,13 @@ class Residual {
   std::vector<State> face_flux_;  // F . S of each face, out of its owner
   std::vector<int8_t> owner_local_, neighbour_local_;  // local face index in owner / neighbour
   NodalAverage nodal_;
-  std::vector<PrimitiveArray> cell_w_, node_w_;
+  std::vector<PrimitiveArray> cell_w_, node_w_;  // (velocities in the limiter's axes)
+  Eigen::Matrix3d body_rotation_ = Eigen::Matrix3d::Identity();
+  bool body_turned_ = false;  // body_axes_limiter and body_rotation_ is not the identity
+  static void turn_velocity(const Eigen::Matrix3d& r, PrimitiveArray& w) {
+    const Vec3 u = r * Vec3(w[1], w[2], w[3]);
+    w[1] = u.x(), w[2] = u.y(), w[3] = u.z();
+  }
   std::array<double, 5> eps_scale2_{};  // Venkatakrishnan: K^3 s_v^2 (times the volume: eps^2)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor

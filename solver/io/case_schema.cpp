@@ -141,11 +141,12 @@ std::vector<SchemaKey> build() {
              "Where the limiter bounds the increments: each face against its neighbour (the note's "
              "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "
              "neighbours' range (Barth & Jespersen; Venkatakrishnan's original form)"),
-      choice("flow.velocity_limiting", "components", {"components", "vector"},
-             "How the limiter treats the velocity: each Cartesian component as a variable (the "
-             "note's eqs. 10-12), or as one vector with one factor from its increment's length, "
-             "so that the scheme does not depend on the mesh's axes (a free run, whose mesh turns, "
-             "and a sweep, whose stream turns, then solve the same problem)"),
+      choice("flow.velocity_limiting", "body_axes", {"body_axes", "components", "vector"},
+             "How the limiter treats the velocity: each component in the body's axes, which turn "
+             "with the body (a free run, whose mesh turns, and a sweep, whose stream turns, then "
+             "solve the same problem; with the body as meshed, the note's eqs. 10-12 bit for bit), "
+             "each Cartesian component of the mesh's fixed axes (the note's literal form), or as "
+             "one vector with one factor from its increment's length (independent of any axes)"),
       num("flow.density_fade", 0.0, 0, 1,
           "Reconstruction faded to first order where the density is below this fraction of the "
           "free stream's (full second order above 2.5 times it; 0: off): the near vacuum behind a "

@@ -56,7 +56,8 @@ void write(const std::string& path, vtkUnstructuredGrid* grid) {
 
 void write_volume_fields(const std::string& path, const mesh::TetMesh& m,
                          const std::vector<flow::State>& q, const flow::FreeStream& fs,
-                         const std::vector<int32_t>* fallback_steps) {
+                         const std::vector<int32_t>* fallback_steps,
+                         const std::vector<double>* density_residual) {
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -87,6 +88,11 @@ void write_volume_fields(const std::string& path, const mesh::TetMesh& m,
     fb->SetNumberOfValues(nc);
     for (vtkIdType c = 0; c < nc; ++c) fb->SetValue(c, (*fallback_steps)[c]);
     grid->GetCellData()->AddArray(fb);
+  }
+  if (density_residual) {
+    auto r = array("density_residual", 1, nc);
+    for (vtkIdType c = 0; c < nc; ++c) r->SetValue(c, (*density_residual)[c]);
+    grid->GetCellData()->AddArray(r);
   }
   write(path, grid);
 }

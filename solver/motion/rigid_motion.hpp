@@ -32,6 +32,15 @@ inline void pitch_all(const std::vector<mesh::Vec3>& x0, const mesh::Vec3& cg, d
   for (size_t i = 0; i < x0.size(); ++i) x[i] = cg + r * (x0[i] - cg);
 }
 
+// The flow states of a rigidly turned frame in another: each cell's momentum turned by r (a
+// scalar's value, the density and the energy, is the same in both frames).
+inline void turn_momentum(std::vector<flow::State>& q, const Eigen::Matrix3d& r) {
+  for (flow::State& s : q) {
+    const mesh::Vec3 m = r * mesh::Vec3(s[1], s[2], s[3]);
+    s[1] = m.x(), s[2] = m.y(), s[3] = m.z();
+  }
+}
+
 // CA and CN of loads l in the axes of the body turned by theta (Cm about the centre of gravity is
 // the same in both frames; CL and CD are the free stream's).
 inline void to_turned_body_axes(flow::Loads& l, double theta, const flow::FreeStream& fs) {

@@ -25,6 +25,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.density_fade = c.flow.density_fade;
   cfg.cell_limiter = c.flow.limiter_scope == "cell";
   cfg.vector_limiter = c.flow.velocity_limiting == "vector";
+  cfg.body_axes_limiter = c.flow.velocity_limiting == "body_axes";
   return cfg;
 }
 

@@ -60,7 +60,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     motion::to_turned_body_axes(l, theta, fs);
     return l;
   };
+  // The mesh's nodes for the body turned by theta (and the limiter's body axes with them).
   auto place = [&](double theta, std::vector<mesh::Vec3>& x) {
+    residual.set_body_rotation(motion::pitch_rotation(theta));
     if (rigid) {
       motion::pitch_all(x0, cg, theta, x);
     } else {
@@ -169,6 +171,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     seconds_before = secs[0], motion_seconds = secs[1], out.dynamics_seconds = secs[2], out.output_seconds = secs[3];
     rd.get("run.q", q, m.n_cells());
     ale.load(rd);  // moves the mesh to where it was
+    residual.set_body_rotation(motion::pitch_rotation(s.theta));
     residual.set_wall_motion(&ale.node_velocity());
     springs.load(rd);
     scheme(rd);

@@ -1,0 +1,148 @@
+// One discrete answer per angle: the steady flow at an angle near trim, reached from four starts,
+//   the free stream (as a sweep with impulsive starts computes it),
+//   the converged flow 2 deg above and the one 2 deg below (as a sweep from the previous angle),
+//   the flow of a free run (note case 3 from 15 deg) at the step where it first passes the angle
+//     (the history a free oscillation brings with it; its velocities turned into the unturned
+//     mesh's frame, motion/rigid_motion.hpp),
+// must be one flow: the four Cm within 1e-8 of each other. The limiter is live in every solve (a
+// limiter frozen at some iteration is part of that start's history, not of the discrete problem);
+// each solve runs the same iterations, and its residual drop is reported. Where the discrete
+// problem has several stationary solutions the check fails and prints where the states differ
+// most.
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "case_geometry.hpp"
+#include "io/case_file.hpp"
+#include "motion/rigid_motion.hpp"
+#include "run/steady.hpp"
+#include "run/unsteady.hpp"
+#include "verification.hpp"
+
+namespace ft::verify {
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr long kIterations = 3000;  // the steady iterations of each start (--steps)
+}  // namespace
+
+nlohmann::ordered_json uniqueness(const Options& opt) {
+  const std::string level = opt.level.empty() ? "coarse" : opt.level;
+  const double alpha = 24.0, offset = 2.0, tol_cm = 1e-8;
+  const std::string case_path = validation_case("note_case3.json");
+  std::ifstream case_in(case_path);
+  if (!case_in) throw io::CaseError(case_path + ": cannot read the note's case 3");
+  const nlohmann::json note_case3 = nlohmann::json::parse(case_in);
+  // The note case 3's keys at angle a; from_free_stream: with its first-order start.
+  auto make_case = [&](double a, bool from_free_stream) {
+    nlohmann::json j = note_case3;
+    j.merge_patch({{"name", "uniqueness"},
+                   {"mesh", {{"level", level}}},
+                   {"flow", {{"alpha_deg", a}}},
+                   {"dynamics", {{"mode", "fixed"}}},
+                   // converged: 12 orders, or Cm within a tenth of the tolerance over steady.cm_window
+                   {"steady", {{"freeze_limiter_after", 0}, {"residual_orders", 12}, {"cm_tolerance", 0.1 * tol_cm},
+                               {"max_iterations", opt.steps > 0 ? opt.steps : kIterations}}}});
+    if (!from_free_stream) j["steady"]["first_order_iterations"] = 0;
+    return io::parse_case(j.dump(), case_path + " (uniqueness, " + level + " capsule)");
+  };
+  const io::Case c = make_case(alpha, true);
+  const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
+  std::cout << "uniqueness: " << level << " capsule mesh (" << m.n_cells() << " cells), note case 3's flow at " << alpha
+            << " deg from four starts, the limiter live, " << c.steady.max_iterations << " iterations at most each\n";
+  struct Start {
+    std::string name;
+    std::vector<flow::State> q;
+    bool from_free_stream;
+  };
+  std::vector<Start> starts;
+  const flow::State q_inf = flow::Residual(m, run::flow_config_from_case(c)).config().free_stream.state();
+  starts.push_back({"free stream", std::vector<flow::State>(size_t(m.n_cells()), q_inf), true});
+  for (double a : {alpha + offset, alpha - offset}) {
+    const io::Case ca = make_case(a, true);
+    flow::Residual residual(m, run::flow_config_from_case(ca));
+    std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+    const run::SteadyResult r = run::solve_steady(residual, q, ca);
+    std::cout << "  the flow at " << a << " deg: Cm " << r.loads.cm << ", residual down " << r.residual_drop_orders
+              << " orders in " << r.iterations << " iterations\n" << std::flush;
+    std::ostringstream name;
+    name << "the flow at " << a << " deg";
+    starts.push_back({name.str(), q, false});
+  }
+  {  // the free run, stopped at the first step past alpha
+    nlohmann::json j = note_case3;
+    j.merge_patch({{"name", "uniqueness_free"}, {"mesh", {{"level", level}}},
+                   {"dynamics", {{"checkpoint_every", 0}, {"fields_every", 0}, {"max_steps", 1000}}}});
+    const io::Case cf = io::parse_case(j.dump(), case_path + " (uniqueness, free run, " + level + " capsule)");
+    mesh::TetMesh moving = m;
+    flow::Residual residual(moving, run::flow_config_from_case(cf));
+    std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+    run::solve_steady(residual, q, cf);
+    static volatile std::sig_atomic_t passed_alpha = 0;
+    passed_alpha = 0;
+    const bool upward = alpha > cf.flow.alpha_deg;
+    double alpha_there = NAN;
+    run::Checkpointing stop;
+    stop.stop = &passed_alpha;
+    const run::UnsteadyResult u = run::run_unsteady(residual, moving, q, cf, [&](const run::UnsteadyRow& row) {
+      if (upward ? row.alpha_deg >= alpha : row.alpha_deg <= alpha) passed_alpha = 1, alpha_there = row.alpha_deg;
+    }, stop);
+    if (!passed_alpha)
+      throw std::runtime_error("uniqueness: the free run from " + std::to_string(cf.flow.alpha_deg) + " deg never reached " +
+                               std::to_string(alpha) + " deg (" + u.stopped_by + " at " + std::to_string(u.alpha_deg) + " deg)");
+    // The run's frame is its mesh turned by theta = alpha_there - alpha_0; the unturned mesh's is
+    // R(theta)^T of it.
+    motion::turn_momentum(q, motion::pitch_rotation((alpha_there - cf.flow.alpha_deg) * kDeg).transpose());
+    std::ostringstream name;
+    name << "a free run from " << cf.flow.alpha_deg << " deg at t = " << u.t << " (alpha " << alpha_there << " deg)";
+    std::cout << "  " << name.str() << ", step " << u.steps << "\n" << std::flush;
+    starts.push_back({name.str(), q, false});
+  }
+  nlohmann::ordered_json out{{"name", "uniqueness"}, {"level", level}, {"cells", m.n_cells()}, {"alpha_deg", alpha},
+                             {"tolerance_cm", tol_cm}};
+  nlohmann::ordered_json table = nlohmann::ordered_json::array();
+  std::vector<double> cms;
+  std::vector<std::vector<flow::State>> finals;
+  for (Start& s : starts) {
+    const io::Case cs = make_case(alpha, s.from_free_stream);
+    flow::Residual residual(m, run::flow_config_from_case(cs));
+    const run::SteadyResult r = run::solve_steady(residual, s.q, cs);
+    const double r_end = r.history.empty() ? NAN : r.history.back().residual_rho;
+    std::cout << std::setprecision(12) << "  from " << s.name << ": Cm " << r.loads.cm << std::setprecision(4)
+              << " (residual " << r_end << ", down " << r.residual_drop_orders << " orders, " << r.iterations
+              << " iterations, " << r.stopped_by << ", " << r.seconds << " s)\n" << std::flush;
+    table.push_back({{"start", s.name}, {"cm", r.loads.cm}, {"residual", r_end}, {"residual_drop_orders", r.residual_drop_orders},
+                     {"iterations", r.iterations}, {"stopped_by", r.stopped_by}, {"seconds", r.seconds}});
+    cms.push_back(r.loads.cm);
+    finals.push_back(s.q);
+  }
+  const auto [lo, hi] = std::minmax_element(cms.begin(), cms.end());
+  const double spread = *hi - *lo;
+  // Where the two most different states differ most (the pressure, relative to its largest value).
+  const size_t a = size_t(lo - cms.begin()), b = size_t(hi - cms.begin());
+  const flow::Gas gas{c.flow.gamma};
+  double max_p = 0, d_p = 0;
+  mesh::Index worst = 0;
+  for (mesh::Index k = 0; k < m.n_cells(); ++k) {
+    const double pa = gas.pressure(finals[a][k]), pb = gas.pressure(finals[b][k]);
+    max_p = std::max(max_p, std::abs(pa));
+    if (std::abs(pb - pa) > d_p) d_p = std::abs(pb - pa), worst = k;
+  }
+  const auto& x = m.cell_centroid[worst];
+  out["starts"] = table;
+  out["cm_spread"] = spread;
+  out["pressure_difference"] = d_p / max_p;
+  out["pressure_difference_cell"] = {{"cell", worst}, {"x", {x.x(), x.y(), x.z()}}};
+  const bool passed = spread <= tol_cm;
+  out["passed"] = passed;
+  std::cout << std::setprecision(3) << "  Cm spread " << spread << " (<= " << tol_cm << "); the states of '" << starts[a].name
+            << "' and '" << starts[b].name << "' differ most in cell " << worst << " at (" << x.x() << ", " << x.y()
+            << ", " << x.z() << "): pressure by " << d_p / max_p << " of its largest value\n  "
+            << (passed ? "PASSED" : "FAILED") << "\n";
+  return out;
+}
+
+}  // namespace ft::verify
