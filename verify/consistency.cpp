@@ -109,9 +109,7 @@ nlohmann::ordered_json consistency(const Options& opt) {
   // The note's case 3 as the case file has it (one place for its settings), on this level, with
   // the motion named and no output.
   const std::string case_path = validation_case("note_case3.json");
-  std::ifstream case_in(case_path);
-  if (!case_in) throw io::CaseError(case_path + ": cannot read the note's case 3");
-  const nlohmann::json note_case3 = nlohmann::json::parse(case_in);
+  const nlohmann::json note_case3 = validation_case_json("note_case3.json");
   auto make_case = [&](const std::string& motion) {
     nlohmann::json j = note_case3;
     j.merge_patch({{"name", "consistency_" + motion},

@@ -87,9 +87,7 @@ nlohmann::ordered_json frame_invariance(const Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
   const double alpha = 24.0, tol_cm = 1e-9, tol_field = 1e-8;
   const std::string case_path = validation_case("note_case3.json");
-  std::ifstream case_in(case_path);
-  if (!case_in) throw io::CaseError(case_path + ": cannot read the note's case 3");
-  const nlohmann::json note_case3 = nlohmann::json::parse(case_in);
+  const nlohmann::json note_case3 = validation_case_json("note_case3.json");
   auto make_case = [&](const std::string& velocity_limiting) {
     nlohmann::json j = note_case3;
     // Converged: 12 orders, or Cm within a tenth of the tolerance over steady.cm_window iterations.

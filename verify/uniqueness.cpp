@@ -33,9 +33,7 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
   const double alpha = 24.0, offset = 2.0, tol_cm = 1e-8;
   const std::string case_path = validation_case("note_case3.json");
-  std::ifstream case_in(case_path);
-  if (!case_in) throw io::CaseError(case_path + ": cannot read the note's case 3");
-  const nlohmann::json note_case3 = nlohmann::json::parse(case_in);
+  const nlohmann::json note_case3 = validation_case_json("note_case3.json");
   // The note case 3's keys at angle a; from_free_stream: with its first-order start.
   auto make_case = [&](double a, bool from_free_stream) {
     nlohmann::json j = note_case3;

@@ -1,10 +1,24 @@
 #include "verification.hpp"
 
+#include <fstream>
 #include <stdexcept>
+
+#include "io/case_file.hpp"
 
 namespace ft::verify {
 
 std::string validation_case(const std::string& name) { return std::string(FREETRIM_SOURCE_DIR) + "/cases/" + name; }
+
+nlohmann::json validation_case_json(const std::string& name) {
+  const std::string path = validation_case(name);
+  std::ifstream in(path);
+  if (!in) throw io::CaseError(path + ": cannot read the case");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw io::CaseError(path + ": not JSON (" + e.what() + ")");
+  }
+}
 
 std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness"}; }
 

@@ -16,6 +16,8 @@ struct Options {
 std::vector<std::string> names();
 // The path of cases/NAME in the source tree (the validation cases the programs run).
 std::string validation_case(const std::string& name);
+// Its JSON, for a verification to patch (throws io::CaseError if it cannot be read or parsed).
+nlohmann::json validation_case_json(const std::string& name);
 // Throws std::invalid_argument for an unknown name.
 nlohmann::ordered_json run(const std::string& name, const Options& opt);
 
