@@ -417,7 +417,6 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                       << "\n" << std::flush;
         });
         history.close(dir + "/history.csv");
-        write_start_fields(r.fallback_steps);
         s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
                        {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
                        {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
@@ -429,7 +428,9 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                   << r.residual_drop_orders << " orders), " << r.seconds << " s: CA " << r.loads.ca
                   << ", CN " << r.loads.cn << ", Cm " << r.loads.cm << "\n";
         report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
+        // The state first, then its pictures' fields (a full disk stops the run at the first of them).
         save_steady_start(dir + "/steady_start.bin", fingerprint, q, residual, s["steady"], r.fallback_steps);
+        write_start_fields(r.fallback_steps);
       }
       for (const auto& [key, value] : residual_where.items()) s["steady"][key] = value;
       s["steady"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);

@@ -23,7 +23,8 @@ mkdir -p "$out"
 rm -f "$out/summary.json" "$out/profile.json" "$out/index.html"
 if [ "$profile" = quick ] || [ -n "$fresh" ]; then
   rm -f "$out"/*.log "$out"/*.err "$out"/*.step
-  rm -rf "$out/five_cases" "$out/initial_angles" "$out/mesh_sensitivity" "$out/robustness"
+  # the steps' own folders (studies and sweeps): each holds the .inputs it was made from
+  for d in "$out"/*/; do [ -f "$d/.inputs" ] && rm -rf "$d"; done
 fi
 # Each mesh is made once in a call (meshgen/generate_mesh.cpp): the steps and the studies' members
 # read it from here, the same bits (a fresh folder each call, so a changed mesher is not skipped).
