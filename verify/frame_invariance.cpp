@@ -40,7 +40,7 @@ struct FrameDifference {
   long iterations_a = 0, iterations_b = 0;
   double field = 0;            // the largest of the three relative differences below
   double rho = 0, p = 0, u = 0;  // max over cells |b - a| / max over cells |a|
-  long worst_cell = -1;
+  long worst_cell = 0;
   double seconds = 0;
 };
 
