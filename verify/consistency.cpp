@@ -86,19 +86,13 @@ nlohmann::ordered_json end_state(const io::Case& run_case, const mesh::TetMesh& 
                                  std::vector<flow::State>(size_t(m0.n_cells()), q_inf), 0.0);
   out["cm_from_end_state_minus_from_free_stream"] = cm_unturned - cm_static;
   // Where the two flows on the unturned mesh differ most: the pressure, relative to its largest.
-  const flow::Gas gas{c.flow.gamma};
-  double p_max = 0, dp = 0;
-  mesh::Index worst = 0;
-  for (mesh::Index k = 0; k < m0.n_cells(); ++k) {
-    const double pa = gas.pressure(q_from_end[k]), pb = gas.pressure(q_solved[k]);
-    p_max = std::max(p_max, std::abs(pb));
-    if (std::abs(pa - pb) > dp) dp = std::abs(pa - pb), worst = k;
-  }
+  const PressureDifference d = largest_pressure_difference(flow::Gas{c.flow.gamma}, q_solved, q_from_end);
+  const mesh::Index worst = d.cell;
   const auto& x = m0.cell_centroid[worst];
-  out["pressure_difference"] = dp / p_max;
+  out["pressure_difference"] = d.relative;
   out["pressure_difference_cell"] = {{"cell", worst}, {"x", {x.x(), x.y(), x.z()}}};
   std::cout << "  the two flows at " << alpha_end << " deg differ most in cell " << worst << " at (" << x.x() << ", "
-            << x.y() << ", " << x.z() << "): pressure by " << dp / p_max << " of its largest value\n";
+            << x.y() << ", " << x.z() << "): pressure by " << d.relative << " of its largest value\n";
   return out;
 }
 }  // namespace

@@ -121,24 +121,18 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   const double spread = *hi - *lo;
   // Where the two most different states differ most (the pressure, relative to its largest value).
   const size_t a = size_t(lo - cms.begin()), b = size_t(hi - cms.begin());
-  const flow::Gas gas{c.flow.gamma};
-  double max_p = 0, d_p = 0;
-  mesh::Index worst = 0;
-  for (mesh::Index k = 0; k < m.n_cells(); ++k) {
-    const double pa = gas.pressure(finals[a][k]), pb = gas.pressure(finals[b][k]);
-    max_p = std::max(max_p, std::abs(pa));
-    if (std::abs(pb - pa) > d_p) d_p = std::abs(pb - pa), worst = k;
-  }
+  const PressureDifference d = largest_pressure_difference(flow::Gas{c.flow.gamma}, finals[a], finals[b]);
+  const mesh::Index worst = d.cell;
   const auto& x = m.cell_centroid[worst];
   out["starts"] = table;
   out["cm_spread"] = spread;
-  out["pressure_difference"] = d_p / max_p;
+  out["pressure_difference"] = d.relative;
   out["pressure_difference_cell"] = {{"cell", worst}, {"x", {x.x(), x.y(), x.z()}}};
   const bool passed = spread <= tol_cm;
   out["passed"] = passed;
   std::cout << std::setprecision(3) << "  Cm spread " << spread << " (<= " << tol_cm << "); the states of '" << starts[a].name
             << "' and '" << starts[b].name << "' differ most in cell " << worst << " at (" << x.x() << ", " << x.y()
-            << ", " << x.z() << "): pressure by " << d_p / max_p << " of its largest value\n  "
+            << ", " << x.z() << "): pressure by " << d.relative << " of its largest value\n  "
             << (passed ? "PASSED" : "FAILED") << "\n";
   return out;
 }

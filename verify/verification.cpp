@@ -1,5 +1,7 @@
 #include "verification.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -18,6 +20,19 @@ nlohmann::json validation_case_json(const std::string& name) {
   } catch (const nlohmann::json::parse_error& e) {
     throw io::CaseError(path + ": not JSON (" + e.what() + ")");
   }
+}
+
+PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::vector<flow::State>& a,
+                                               const std::vector<flow::State>& b) {
+  double scale = 0, largest = 0;
+  PressureDifference out;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double pa = gas.pressure(a[k]), pb = gas.pressure(b[k]);
+    scale = std::max(scale, std::abs(pa));
+    if (std::abs(pb - pa) > largest) largest = std::abs(pb - pa), out.cell = long(k);
+  }
+  out.relative = largest / scale;
+  return out;
 }
 
 std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness"}; }

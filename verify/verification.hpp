@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "flow/gas.hpp"
+
 namespace ft::verify {
 
 struct Options {
@@ -20,6 +22,15 @@ std::string validation_case(const std::string& name);
 nlohmann::json validation_case_json(const std::string& name);
 // Throws std::invalid_argument for an unknown name.
 nlohmann::ordered_json run(const std::string& name, const Options& opt);
+
+// Where two flows on one mesh differ most: the largest |p_b - p_a| over the cells, relative to the
+// largest |p_a|, and its cell.
+struct PressureDifference {
+  double relative = 0;
+  long cell = 0;
+};
+PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::vector<flow::State>& a,
+                                               const std::vector<flow::State>& b);
 
 // The verifications.
 nlohmann::ordered_json freestream_fixed(const Options& opt);
