@@ -90,6 +90,12 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["edges"] = m.edges.size();
   s["min_dihedral_deg"] = q.min_dihedral_deg;
   s["max_dihedral_deg"] = q.max_dihedral_deg;
+  {  // where the worst cell is, and how far from the body: what a refinement zone may have done
+    const Eigen::Vector3d& x = m.cell_centroid[q.worst_dihedral_cell];
+    s["worst_dihedral_cell"] = {{"cell", q.worst_dihedral_cell},
+                                {"centroid", {x.x(), x.y(), x.z()}},
+                                {"distance_from_body", body.signed_distance(x)}};
+  }
   s["min_radius_ratio"] = q.min_radius_ratio;
   s["mean_radius_ratio"] = q.mean_radius_ratio;
   s["min_dihedral_histogram"] = {{"0-5", q.dihedral_histogram[0]}, {"5-10", q.dihedral_histogram[1]},
@@ -104,6 +110,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["body_volume_exact"] = exact.body_volume;
   s["fluid_volume_mesh"] = fluid_volume;
   s["fluid_volume_exact"] = exact_fluid_volume;
+  if (const auto along = meshgen::shoulder_edges_along(m, c)) s["shoulder_edges_along"] = *along;
   s["reoriented_cells"] = m.reoriented_cells;
   s["mesh_memory_bytes"] = m.memory_bytes();
   s["boundary_faces_off_mesher_surface"] = timings.boundary_faces_off_surface;
@@ -127,7 +134,9 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
               << "  body vertices within " << fit.max_vertex_error << " D of the surface; body area "
               << fit.surface_area << " (exact " << exact.body_area << "), fluid volume "
               << fluid_volume << " (exact " << exact_fluid_volume << ")\n"
-              << "  " << s["seconds"].get<double>() << " s (";
+              << (s.contains("shoulder_edges_along") ? "  edges along the shoulder arc: " : "");
+    if (s.contains("shoulder_edges_along")) std::cout << s["shoulder_edges_along"].get<double>() << "\n";
+    std::cout << "  " << s["seconds"].get<double>() << " s (";
     if (timings.cache_file.empty())
       std::cout << "mesher " << timings.refine_seconds << " + " << timings.optimise_seconds << " s optimisation";
     else

@@ -1,5 +1,5 @@
 # Geometry of the bodies (no CGAL): profiles, exact distance, areas and volumes.
-add_library(ft_geometry axisymmetric_body.cpp shapes.cpp case_geometry.cpp)
+add_library(ft_geometry axisymmetric_body.cpp shapes.cpp sizing.cpp bow_shock.cpp case_geometry.cpp)
 target_include_directories(ft_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ft_geometry PUBLIC ft_core)
 

@@ -8,24 +8,9 @@
 
 #include "axisymmetric_body.hpp"
 #include "mesh/raw_mesh.hpp"
+#include "sizing.hpp"
 
 namespace ft::meshgen {
-
-// Mesh size h(p) = scale * min(max_size, wall_size + growth * d(p)), d the distance to the body.
-// Sizes are Mesh_3's bounds: the radius of a facet's surface Delaunay ball and of a cell's
-// circumsphere (edges come out about 1.5 times longer).
-// Optionally no larger than refine_size inside the ball (refine_centre, refine_radius): local
-// refinement, e.g. round a bow shock.
-struct Sizing {
-  double wall_size = 0.028, growth = 0.17, max_size = 0.5;
-  Eigen::Vector3d refine_centre{0, 0, 0};
-  double refine_radius = 0, refine_size = 0;  // radius 0: none; the size scales with scale
-  double farfield_facet_size = 0.3;   // facet size bound on the far-field sphere at scale 1
-  double surface_tolerance = 0.0015;  // facet-to-body distance at scale 1 (scales with scale^2)
-  double scale = 1.0;
-  double at_distance(double d) const;
-  double at(const Eigen::Vector3d& p, double d) const;  // at point p, distance d from the body
-};
 
 struct MesherOptions {
   Eigen::Vector3d farfield_centre{0, 0, 0};  // the centre of gravity

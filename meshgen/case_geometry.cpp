@@ -3,15 +3,14 @@
 #include <cmath>
 #include <vector>
 
+#include "bow_shock.hpp"
 #include "shapes.hpp"
 
 namespace ft::meshgen {
 
 namespace {
-geom::AxisymmetricBody whole_body_from_case(const io::Case& c) {
+geom::CapsuleParams capsule_params(const io::Case& c) {
   const auto& g = c.geometry;
-  if (g.body == "sphere") return geom::make_sphere(g.sphere_radius);
-  if (g.body == "cone") return geom::make_sharp_cone(g.sharp_cone_half_angle_deg, g.sharp_cone_length);
   geom::CapsuleParams p;
   p.nose_radius = g.nose_radius;
   p.max_radius = g.max_radius;
@@ -19,8 +18,15 @@ geom::AxisymmetricBody whole_body_from_case(const io::Case& c) {
   p.cone_half_angle_deg = g.cone_half_angle_deg;
   p.cone_length = g.cone_length;
   p.aft = g.aft == "flat" ? geom::CapsuleParams::Aft::Flat : geom::CapsuleParams::Aft::TangentSphere;
+  return p;
+}
+
+geom::AxisymmetricBody whole_body_from_case(const io::Case& c) {
+  const auto& g = c.geometry;
+  if (g.body == "sphere") return geom::make_sphere(g.sphere_radius);
+  if (g.body == "cone") return geom::make_sharp_cone(g.sharp_cone_half_angle_deg, g.sharp_cone_length);
   try {
-    return geom::make_capsule(p);
+    return geom::make_capsule(capsule_params(c));
   } catch (const std::invalid_argument& e) {
     throw io::CaseError(c.source + ": section \"geometry.capsule\": " + e.what());
   }
@@ -57,7 +63,74 @@ MesherOptions mesher_options_from_case(const io::Case& c) {
   o.sizing.refine_centre = c.mesh.refine_centre;
   o.sizing.refine_radius = c.mesh.refine_radius;
   o.sizing.refine_size = c.mesh.refine_size;
+  if (const auto arc = shoulder_arc(c); arc && c.mesh.shoulder_edges > 0) {
+    // shoulder_edges edges along the arc at scale 1: a Mesh_3 bound kEdgeOverBound times shorter.
+    RefinementZone z;
+    z.name = "shoulder";
+    z.profile = {*arc};
+    z.size = arc->length() / (c.mesh.shoulder_edges * kEdgeOverBound);
+    z.growth = c.mesh.shoulder_growth;
+    o.sizing.zones.push_back(z);
+  }
+  if (c.mesh.shock_band_size > 0) {
+    // The sphere touches the body's front point; the stream, along (cos a, 0, sin a) in body axes,
+    // turns about the sphere's centre, and the shock with it: one zone every 2.5 deg or less.
+    const BowShock shock{c.mesh.shock_nose_radius, c.flow.mach};
+    const geom::AxisymmetricBody body = body_from_case(c);
+    const Eigen::Vector3d centre(body.x_min() + shock.radius, 0, 0);
+    const double a0 = c.mesh.shock_alpha_min_deg, a1 = c.mesh.shock_alpha_max_deg;
+    const int n = std::max(1, int(std::ceil((a1 - a0) / 2.5)));
+    const auto meridian = shock.meridian(c.mesh.shock_band_radius, 0.5 * c.mesh.shock_band_size);
+    for (int i = 0; i <= n; ++i) {
+      const double a = (a0 + (a1 - a0) * i / n) * M_PI / 180.0;
+      RefinementZone z;
+      z.name = "bow shock";
+      z.axis = Eigen::Vector3d(std::cos(a), 0, std::sin(a));
+      z.origin = centre - (shock.radius + shock.standoff()) * z.axis;
+      z.profile = meridian;
+      z.size = c.mesh.shock_band_size;
+      z.growth = c.mesh.shock_band_growth;
+      o.sizing.zones.push_back(z);
+      if (a1 == a0) break;
+    }
+  }
   return o;
+}
+
+std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c) {
+  if (c.geometry.body != "capsule") return std::nullopt;
+  try {
+    return geom::capsule_shoulder(capsule_params(c));
+  } catch (const std::invalid_argument& e) {
+    throw io::CaseError(c.source + ": section \"geometry.capsule\": " + e.what());
+  }
+}
+
+std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const io::Case& c) {
+  const auto arc = shoulder_arc(c);
+  if (!arc) return std::nullopt;
+  // The body triangles' edges whose ends both lie on the arc's span (each inner edge is met
+  // twice, which leaves the mean as it is).
+  auto on_arc = [&](const Eigen::Vector3d& p) {
+    const geom::Vec2 q = geom::meridional(p);
+    const double t = arc->closest(q);
+    return t > 0.0 && t < 1.0 && (q - arc->point(t)).norm() < 0.1 * arc->radius;
+  };
+  double sum = 0;
+  long n = 0;
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    if (m.boundary_tag[f - m.n_interior_faces] != mesh::kBody) continue;
+    const auto& v = m.face_nodes[f];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = m.x[v[k]];
+      const Eigen::Vector3d& b = m.x[v[(k + 1) % 3]];
+      if (!on_arc(a) || !on_arc(b)) continue;
+      sum += (a - b).norm();
+      ++n;
+    }
+  }
+  if (n == 0) return 0.0;
+  return arc->length() / (sum / double(n));
 }
 
 ExactDomain exact_domain(const geom::AxisymmetricBody& body, const MesherOptions& opt) {

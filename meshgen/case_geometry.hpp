@@ -1,5 +1,7 @@
 #pragma once
 // From a case to the body and the mesher's options, and how well a mesh fits its body.
+#include <optional>
+
 #include "axisymmetric_body.hpp"
 #include "body_mesher.hpp"
 #include "io/case_file.hpp"
@@ -9,6 +11,13 @@ namespace ft::meshgen {
 
 geom::AxisymmetricBody body_from_case(const io::Case& c);
 MesherOptions mesher_options_from_case(const io::Case& c);
+// The capsule's shoulder arc (its meridian), or nothing for another body.
+std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c);
+// The shoulder arc's length over the mean length of the body edges that lie on it: how many edges
+// span it. Nothing for a body without a shoulder.
+std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const io::Case& c);
+// How many Mesh_3 size bounds an edge comes out long, about (the sizes are bounds on circumradii).
+inline constexpr double kEdgeOverBound = 1.5;
 // The case's body meshed with the case's options (CGAL; in the ft_cgal_mesher library).
 mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr);
 // The reference capsule (every default of the schema) at a mesh level: what the verifications

@@ -27,16 +27,6 @@
 
 namespace ft::meshgen {
 
-double Sizing::at_distance(double d) const {
-  return scale * std::min(max_size, wall_size + growth * std::max(0.0, d));
-}
-
-double Sizing::at(const Eigen::Vector3d& p, double d) const {
-  const double h = at_distance(d);
-  if (refine_radius > 0 && (p - refine_centre).norm() < refine_radius) return std::min(h, scale * refine_size);
-  return h;
-}
-
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
@@ -96,6 +86,18 @@ struct FacetSizeField {
     return h;
   }
 };
+// Protecting balls along the features. Where a refinement zone sets the size (the capsule's
+// maximum-diameter circle lies on its shoulder) they are as far apart as the edges that the facet
+// and cell bounds give (about 1.3 bounds): balls a bound apart there squeeze the cells beside
+// them to dihedral angles near 10 deg, which perturbation cannot lift.
+struct FeatureEdgeSizeField {
+  EdgeSizeField size;
+  K::FT operator()(const Point& p, const int dim, const Domain::Index& index) const {
+    const Eigen::Vector3d q = vec(p);
+    const double h = size(p, dim, index);
+    return size.sizing->zones_at(q) < size.sizing->at_distance(size.body->signed_distance(q)) ? 1.3 * h : h;
+  }
+};
 struct SurfaceToleranceField {
   Eigen::Vector3d centre;
   double farfield_radius;
@@ -145,7 +147,13 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   const double h_wall = opt.sizing.at_distance(0.0);
   for (const auto& f : body.features()) {
     if (f.r > 0) {
-      features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h_wall / kFeatureSampling));
+      // Sampled for the smallest size on the circle (a refinement zone may hold it, e.g. the shoulder).
+      double h = h_wall;
+      for (int k = 0; k < 64; ++k) {
+        const double phi = 2 * M_PI * k / 64;
+        h = std::min(h, opt.sizing.at({f.x, f.r * std::cos(phi), f.r * std::sin(phi)}, 0.0));
+      }
+      features.push_back(circle({f.x, 0, 0}, {0, 1, 0}, {0, 0, 1}, f.r, h / kFeatureSampling));
       continue;
     }
     // A tip on the axis: protect it as the end of a generator line (along the first profile
@@ -176,7 +184,8 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   const EdgeSizeField size{&body, &opt.sizing};
   const FacetSizeField facet_size{size, c, R};
   const SurfaceToleranceField tolerance{c, R, &opt.sizing};
-  Criteria criteria(params::edge_size = size, params::facet_angle = 25.0,
+  const FeatureEdgeSizeField feature_size{size};
+  Criteria criteria(params::edge_size = feature_size, params::facet_angle = 25.0,
                     params::facet_size = facet_size, params::facet_distance = tolerance,
                     params::cell_radius_edge_ratio = 2.0, params::cell_size = size);
   // As make_mesh_3 does, but with seeds on the body surface besides the protected features.

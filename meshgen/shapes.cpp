@@ -46,6 +46,13 @@ CapsuleDerived derive_capsule(const CapsuleParams& p) {
   return d;
 }
 
+ProfileSegment capsule_shoulder(const CapsuleParams& p) {
+  const CapsuleDerived d = derive_capsule(p);
+  const double phi_cone = M_PI / 2 - deg(p.cone_half_angle_deg);  // polar angle of the cone normal
+  // From the cap's normal direction to the cone's.
+  return ProfileSegment::arc(d.torus_centre, p.shoulder_radius, M_PI - d.cap_half_angle_rad, phi_cone);
+}
+
 AxisymmetricBody make_capsule(const CapsuleParams& p) {
   const CapsuleDerived d = derive_capsule(p);
   const double theta = d.cap_half_angle_rad;
@@ -53,8 +60,7 @@ AxisymmetricBody make_capsule(const CapsuleParams& p) {
   std::vector<ProfileSegment> s;
   // Heat shield: sphere about (Rn, 0), from the apex (phi = pi) clockwise to the cap edge.
   s.push_back(ProfileSegment::arc({p.nose_radius, 0}, p.nose_radius, M_PI, M_PI - theta));
-  // Shoulder torus: from the cap's normal direction to the cone's.
-  s.push_back(ProfileSegment::arc(d.torus_centre, p.shoulder_radius, M_PI - theta, phi_cone));
+  s.push_back(capsule_shoulder(p));
   s.push_back(ProfileSegment::line(d.cone_start, d.cone_end));
   std::vector<FeatureCircle> features{
       {d.torus_centre.x(), p.max_radius, "maximum-diameter circle"}};

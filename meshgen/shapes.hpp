@@ -28,6 +28,8 @@ struct CapsuleDerived {
 
 CapsuleDerived derive_capsule(const CapsuleParams& p);
 AxisymmetricBody make_capsule(const CapsuleParams& p);
+// The shoulder torus's meridian: the arc from the cap's edge to the cone (a piece of make_capsule).
+ProfileSegment capsule_shoulder(const CapsuleParams& p);
 // Sphere of radius R with its front point at the origin.
 AxisymmetricBody make_sphere(double radius);
 // Sharp cone, tip at the origin, half-angle delta, axial length L, flat base.

@@ -1,6 +1,7 @@
 include(GoogleTest)
 add_executable(unit_tests
   test_profile.cpp
+  test_sizing.cpp
   test_motion.cpp
   test_case_file.cpp
   test_tet_mesh.cpp

@@ -145,3 +145,18 @@ TEST(Mesher, OutflowPlaneCutsTheDomainThroughACone) {
   for (double v : m.volume) fluid += v;
   EXPECT_NEAR(fluid / exact.fluid_volume, 1.0, 0.02);
 }
+
+// The shoulder zone gives the shoulder arc the edges asked for, divided by the level's scale (at a
+// scale above the coarse level's, to keep the test short: the coarse level with 21 edges is
+// measured in docs/findings, 18.4 edges and 13.7 deg); without it the wall size spans the arc with
+// a few edges.
+TEST(Mesher, ShoulderZoneSpansTheArcWithTheEdgesAskedFor) {
+  const io::Case c = io::parse_case(R"({"mesh": {"level": "custom", "size_scale": 2.0, "shoulder_edges": 24,
+      "shoulder_growth": 0.4}, "flow": {"reference_velocity": "freestream"}})", "shoulder.json");
+  const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "shoulder zone");
+  const double along = *meshgen::shoulder_edges_along(m, c);
+  EXPECT_GE(along, 24 / 2.0);
+  EXPECT_LE(along, 1.6 * 24 / 2.0);
+  const double without = *meshgen::shoulder_edges_along(meshed("coarse").mesh, capsule_case("coarse"));
+  EXPECT_LT(without, 5.0);
+}

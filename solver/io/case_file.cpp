@@ -156,6 +156,14 @@ Case from_resolved(const J& r, const std::string& source) {
   c.mesh.refine_centre = vec3(m["refine_centre"]);
   c.mesh.refine_radius = m["refine_radius"];
   c.mesh.refine_size = m["refine_size"];
+  c.mesh.shoulder_edges = m["shoulder_edges"];
+  c.mesh.shoulder_growth = m["shoulder_growth"];
+  c.mesh.shock_band_size = m["shock_band_size"];
+  c.mesh.shock_band_growth = m["shock_band_growth"];
+  c.mesh.shock_nose_radius = m["shock_nose_radius"];
+  c.mesh.shock_band_radius = m["shock_band_radius"];
+  c.mesh.shock_alpha_min_deg = m["shock_alpha_min_deg"];
+  c.mesh.shock_alpha_max_deg = m["shock_alpha_max_deg"];
   if (!m["outflow_plane_x"].is_null()) c.mesh.outflow_plane_x = m["outflow_plane_x"].get<double>();
   c.mesh.farfield_radius = m["farfield_radius"];
   c.mesh.wall_size = m["wall_size"];
@@ -267,6 +275,11 @@ Case parse_case(const std::string& text, const std::string& source) {
                                           in_quotes(level) + ")");
     resolved["mesh"]["size_scale"] = mesh_level_scale(level);
   }
+  if (resolved["mesh"]["shock_alpha_min_deg"].get<double>() > resolved["mesh"]["shock_alpha_max_deg"].get<double>())
+    fail(source, "mesh.shock_alpha_min_deg", "must not exceed mesh.shock_alpha_max_deg");
+  if (resolved["mesh"]["shoulder_edges"].get<double>() > 0 && resolved["geometry"]["body"] != "capsule")
+    fail(source, "mesh.shoulder_edges", "only a capsule has a shoulder (the body is " +
+                                            in_quotes(resolved["geometry"]["body"].get<std::string>()) + ")");
   // A relative mesh file is relative to the case file's folder.
   if (resolved["mesh"]["file"].is_string() && source != "<string>") {
     const std::filesystem::path file = resolved["mesh"]["file"].get<std::string>();

@@ -34,6 +34,9 @@ struct Case {
     std::optional<double> outflow_plane_x;  // domain cut at x = this (outflow), if set
     Eigen::Vector3d refine_centre;
     double refine_radius, refine_size;
+    double shoulder_edges, shoulder_growth;  // shoulder_edges 0: no shoulder zone
+    double shock_band_size, shock_band_growth, shock_nose_radius, shock_band_radius;  // size 0: no band
+    double shock_alpha_min_deg, shock_alpha_max_deg;
   } mesh;
   struct Flow {
     double mach, gamma, alpha_deg;

@@ -117,6 +117,22 @@ std::vector<SchemaKey> build() {
       vec3("mesh.refine_centre", J::array({0.0, 0.0, 0.0}), "Centre of a ball of local refinement [D]"),
       num("mesh.refine_radius", 0.0, 0, 100, "Radius of the refinement ball (0: none) [D]"),
       num("mesh.refine_size", 0.01, 1e-4, 10, "Mesh size inside the refinement ball at scale 1 [D]", kExclusive),
+      // Refinement that follows the flow of a capsule near trim (meshgen/sizing.hpp): the shoulder,
+      // where the windward sonic line sits, and a band on the bow shock.
+      num("mesh.shoulder_edges", 0.0, 0, 1000,
+          "Capsule: edges along the shoulder arc's meridian at scale 1, more on finer levels "
+          "(the count divides by mesh.size_scale); 0: the wall size alone"),
+      num("mesh.shoulder_growth", 0.25, 0.05, 5, "Growth of the mesh size per unit distance from the shoulder"),
+      num("mesh.shock_band_size", 0.0, 0, 10,
+          "Mesh size on the bow shock at scale 1 (Billig's correlation, meshgen/bow_shock.hpp); 0: no band [D]"),
+      num("mesh.shock_band_growth", 0.25, 0.05, 5, "Growth of the mesh size per unit distance from the shock"),
+      num("mesh.shock_nose_radius", 0.6, 0, 100,
+          "Radius of the sphere whose Billig shock stands in for the body's, touching the body's "
+          "front point [D]", kExclusive),
+      num("mesh.shock_band_radius", 1.0, 0, 100,
+          "The band ends this far from the stream axis through the sphere's centre [D]", kExclusive),
+      num("mesh.shock_alpha_min_deg", 15.0, -90, 90, "The band covers the shock for stream angles from this ..."),
+      num("mesh.shock_alpha_max_deg", 30.0, -90, 90, "... to this, in steps of at most 2.5 deg [deg]"),
       optional_num("mesh.outflow_plane_x", -1e3, 1e3,
                    "Cut the domain at the plane x = this (body axes, [D]): a supersonic outflow "
                    "boundary through the body, e.g. for a cone without its base and wake; null: none"),
