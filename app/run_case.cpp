@@ -13,6 +13,8 @@
 #include <sstream>
 #include <cstring>
 
+#include "bow_shock.hpp"
+#include "flow/bow_shock_position.hpp"
 #include "flow/total_enthalpy.hpp"
 #include "io/checkpoint.hpp"
 #include "io/input_file.hpp"
@@ -111,6 +113,29 @@ nlohmann::ordered_json total_enthalpy_summary(const mesh::TetMesh& m, const std:
   return {{"min_ratio", d.min_ratio}, {"max_ratio", d.max_ratio},
           {"cells_off_10_percent", d.cells_off_10_percent}, {"cells_off_100_percent", d.cells_off_100_percent},
           {"worst_cell", d.worst_cell}, {"worst_cell_x", {x.x(), x.y(), x.z()}}};
+}
+
+// Where the steady flow's bow shock is, ahead of the plane through the body's front point normal
+// to the stream, on lines in the pitch plane at distances r from the front point; beside it
+// Billig's shock for the case's mesh.shock_nose_radius (the mesher's shock band).
+nlohmann::ordered_json bow_shock_summary(const mesh::TetMesh& m, const std::vector<flow::State>& q,
+                                         const flow::FreeStream& fs, const io::Case& c) {
+  const Eigen::Vector3d front = flow::front_point(m, fs);
+  const double a = fs.alpha_deg * M_PI / 180.0;
+  const Eigen::Vector3d across(-std::sin(a), 0.0, std::cos(a));  // in the pitch plane, normal to V
+  const meshgen::BowShock billig{c.mesh.shock_nose_radius, fs.mach};
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::cout << "  bow shock ahead of the front point's plane (pitch plane; Billig, sphere radius "
+            << billig.radius << " D):";
+  for (double r : {-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6}) {
+    const double measured = flow::shock_distance_upstream(m, q, fs, front + r * across, 0.02);
+    const double correlation = billig.standoff() - billig.downstream_at(std::abs(r));
+    std::cout << " r " << r << ": " << measured << " (" << correlation << ")";
+    rows.push_back({{"r", r}, {"measured", std::isnan(measured) ? nlohmann::ordered_json() : nlohmann::ordered_json(measured)},
+                    {"billig", correlation}});
+  }
+  std::cout << "\n";
+  return {{"front_point", {front.x(), front.y(), front.z()}}, {"billig_sphere_radius", billig.radius}, {"upstream_of_front_plane", rows}};
 }
 
 // The steady start kept for runs of the same mesh and flow (steady.start_from): what it depends
@@ -434,6 +459,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       }
       for (const auto& [key, value] : residual_where.items()) s["steady"][key] = value;
       s["steady"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
+      s["steady"]["bow_shock"] = bow_shock_summary(m, q, residual.config().free_stream, c);
       s["steady"]["first_order_cells"] = residual.first_order_cells();
       const bool capped = s["steady"]["stopped_by"] == "max_iterations";
       s["status"] = capped ? "incomplete" : "complete";

@@ -16,6 +16,7 @@ add_library(ft_core
   flow/reconstruction.cpp
   flow/loads.cpp
   flow/total_enthalpy.cpp
+  flow/bow_shock_position.cpp
   time/runge_kutta.cpp
   time/dual_time.cpp
   time/lu_sgs.cpp
