@@ -6,8 +6,9 @@
 //   vertex curvature radius Rc / R    = 1.143 exp(0.54 / (M - 1)^1.2)
 //   shape, s downstream of the vertex at radius r from the stream axis through the sphere's
 //   centre:  s = Rc cot^2(beta) [ sqrt(1 + r^2 tan^2(beta) / Rc^2) - 1 ],  beta = asin(1 / M).
-// The mesher places a refinement band on it (sizing.hpp); a capsule's shock is that of a sphere of
-// an effective radius (docs/findings: the shock of the reference capsule).
+// The mesher places a refinement band on it (sizing.hpp), standing in a sphere of a chosen radius
+// for the body; against the reference capsule's computed shock that sphere's shock is too curved
+// (docs/findings/2026-12-20-shoulder-resolution-moves-the-trim.md).
 #include <vector>
 
 #include "axisymmetric_body.hpp"
