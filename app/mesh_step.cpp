@@ -133,9 +133,9 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
               << " deg, radius ratio min " << q.min_radius_ratio << " mean " << q.mean_radius_ratio << "\n"
               << "  body vertices within " << fit.max_vertex_error << " D of the surface; body area "
               << fit.surface_area << " (exact " << exact.body_area << "), fluid volume "
-              << fluid_volume << " (exact " << exact_fluid_volume << ")\n"
-              << (s.contains("shoulder_edges_along") ? "  edges along the shoulder arc: " : "");
-    if (s.contains("shoulder_edges_along")) std::cout << s["shoulder_edges_along"].get<double>() << "\n";
+              << fluid_volume << " (exact " << exact_fluid_volume << ")\n";
+    if (s.contains("shoulder_edges_along"))
+      std::cout << "  edges along the shoulder arc: " << s["shoulder_edges_along"].get<double>() << "\n";
     std::cout << "  " << s["seconds"].get<double>() << " s (";
     if (timings.cache_file.empty())
       std::cout << "mesher " << timings.refine_seconds << " + " << timings.optimise_seconds << " s optimisation";
