@@ -17,7 +17,7 @@
 #include <cstring>
 #include <algorithm>
 
-#include "grid_convergence.hpp"
+#include "mesh_study.hpp"
 #include "output_folder.hpp"
 #include "resume_check.hpp"
 #include "study_verdict.hpp"
@@ -37,8 +37,9 @@ extern "C" void study_stop(int) { g_study_stop = 1; }
 
 struct Member {
   std::string name, case_path, dir;
-  double alpha0 = NAN;
-  std::string level;
+  double alpha0 = NAN;        // kind "initial_angle": the release angle
+  std::string level;          // kind "mesh": the level's name
+  double alpha_static = NAN;  // kind "mesh" from static trims: the steady run's angle
 };
 
 [[noreturn]] void bad(const std::string& file, const std::string& key, const std::string& what) {
@@ -123,16 +124,29 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     }
     return out;
   }
-  if (!st.contains("levels") || !st["levels"].is_array() || st["levels"].size() != 3)
-    bad(path, "levels", "three mesh levels are required for kind \"mesh\", e.g. [\"coarse\", \"medium\", \"fine\"]");
-  for (const auto& l : st["levels"]) {
-    if (!l.is_string()) bad(path, "levels", "each entry must be a mesh level name");
+  // kind "mesh": each level's mesh keys merged into the base case's; from static trims, one steady
+  // run (dynamics.mode "fixed") per level and angle, else one free run per level.
+  const std::string trim_from = mesh_study_trim_from(path, st);
+  const std::vector<double> angles = trim_from == "static" ? mesh_study_static_angles(path, st) : std::vector<double>{};
+  for (const MeshStudyLevel& level : mesh_study_levels(path, st)) {
     json j = base;
-    j["mesh"]["level"] = l;
     if (j["mesh"].contains("file")) j["mesh"].erase("file");
-    Member m = derived(base_name + "_" + l.get<std::string>(), j, fs::path(base_file).parent_path());
-    m.level = l;
-    out.push_back(m);
+    j["mesh"].merge_patch(level.mesh);
+    if (angles.empty()) {
+      Member m = derived(base_name + "_" + level.name, j, fs::path(base_file).parent_path());
+      m.level = level.name;
+      out.push_back(m);
+      continue;
+    }
+    for (double a : angles) {
+      json ja = j;
+      ja["dynamics"] = {{"mode", "fixed"}};
+      ja["flow"]["alpha_deg"] = a;
+      Member m = derived(base_name + "_" + level.name + "_alpha" + number_name(a), ja, fs::path(base_file).parent_path());
+      m.level = level.name;
+      m.alpha_static = a;
+      out.push_back(m);
+    }
   }
   return out;
 }
@@ -189,7 +203,8 @@ std::map<size_t, std::string> members_with_other_outputs(const std::vector<Membe
   return out;
 }
 
-pid_t launch(const std::string& exe, const Member& m, bool resume, bool force, long max_steps, int threads) {
+pid_t launch(const std::string& exe, const Member& m, bool resume, bool force, long max_steps, int threads,
+             const std::string& mesh_cache) {
   fs::create_directories(m.dir);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("study: fork failed: ") + std::strerror(errno));
@@ -199,6 +214,7 @@ pid_t launch(const std::string& exe, const Member& m, bool resume, bool force, l
   FILE* f = std::freopen(log.c_str(), resume ? "a" : "w", stdout);
   if (f) dup2(fileno(stdout), fileno(stderr));
   setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  if (!mesh_cache.empty()) setenv("FREETRIM_MESH_CACHE", mesh_cache.c_str(), 1);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   std::vector<std::string> args{exe, "run", m.case_path};
@@ -218,7 +234,7 @@ json run_study(const std::string& path, int parallel_override, const std::string
   const json st = read_json(path, "study file");
   if (!st.is_object()) throw io::CaseError(path + ": a study file is one JSON object");
   const std::vector<std::string> keys{"name", "kind", "cases", "base_case", "initial_angles_deg", "levels",
-                                      "parallel", "max_steps", "overrides", "output"};
+                                      "trim_from", "static_angles_deg", "parallel", "max_steps", "overrides", "output"};
   for (const auto& [k, v] : st.items())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string near = io::closest_name(k, keys);
@@ -228,6 +244,9 @@ json run_study(const std::string& path, int parallel_override, const std::string
       (st["kind"] != "cases" && st["kind"] != "initial_angle" && st["kind"] != "mesh"))
     bad(path, "kind", "required, one of \"cases\", \"initial_angle\", \"mesh\"");
   const std::string kind = st["kind"];
+  if (kind != "mesh")
+    for (const char* k : {"trim_from", "static_angles_deg", "levels"})
+      if (st.contains(k)) bad(path, k, "only for kind \"mesh\"");
   if (st.contains("overrides") && !st["overrides"].is_object())
     bad(path, "overrides", "must be an object of case keys, merged into every run's case");
   // Each key's type checked here, so that no raw JSON type error reaches the user.
@@ -259,6 +278,10 @@ json run_study(const std::string& path, int parallel_override, const std::string
                       " were made with another case; choose another --out, or add --force to run them again");
   }
   const int threads = std::max(1, omp_get_num_procs() / parallel);
+  // The runs of one mesh level (a static mesh study's angles) read one mesh: the caller's cache
+  // (FREETRIM_MESH_CACHE, as make verify sets it) or the study folder's own.
+  const char* cache_env = std::getenv("FREETRIM_MESH_CACHE");
+  const std::string mesh_cache = cache_env != nullptr && *cache_env != '\0' ? "" : fs::absolute(dir + "/mesh_cache").string();
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
   std::cout << "study " << name << " (" << kind << "): " << members.size() << " runs, " << parallel
             << " at a time with " << threads << " threads each; folder " << dir << "\n";
@@ -273,11 +296,20 @@ json run_study(const std::string& path, int parallel_override, const std::string
 
   std::map<pid_t, size_t> running;
   std::set<size_t> interrupted;
-  size_t next = 0;
+  // The order the runs start in: as listed, but a static mesh study's by angle first, so that
+  // the runs beside each other are of different levels and each level is meshed once (the
+  // first run of a level meshes it into the cache; the level's later runs read it).
+  std::vector<size_t> order(members.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return !std::isnan(members[a].alpha_static) && members[a].alpha_static < members[b].alpha_static;
+  });
+  size_t next = 0;  // (in order)
   auto start_next = [&]() {
     while (next < members.size() && !g_study_stop) {
-      const Member& m = members[next];
-      const bool rerun = stale.count(next) > 0;  // (--force) outputs of another case: run afresh
+      const size_t i = order[next];
+      const Member& m = members[i];
+      const bool rerun = stale.count(i) > 0;  // (--force) outputs of another case: run afresh
       const json s = rerun ? json(nullptr) : read_summary(m);
       if (finished(s)) {
         std::cout << "  " << m.name << ": done before (" << s["status"].get<std::string>() << ")\n";
@@ -287,7 +319,8 @@ json run_study(const std::string& path, int parallel_override, const std::string
       const bool resume = fs::exists(m.dir + "/checkpoint.bin") && s.is_object();
       std::cout << "  " << m.name << ": " << (resume ? "resuming" : rerun ? "running again (--force)" : "starting")
                 << " (log " << m.dir << "/run.log)\n" << std::flush;
-      running[launch(exe, m, resume, rerun, max_steps, threads)] = next++;
+      running[launch(exe, m, resume, rerun, max_steps, threads, mesh_cache)] = i;
+      ++next;
       return;
     }
   };
@@ -334,15 +367,28 @@ json run_study(const std::string& path, int parallel_override, const std::string
       if (s.contains("motion") && s["motion"].contains("stopped_by")) row["stopped_by"] = s["motion"]["stopped_by"];
       if (row.value("stopped_by", "") == "limit_cycle")
         row["limit_cycle_amplitude_deg"] = s["motion"]["limit_cycle"]["amplitude_deg"];
+      if (s.contains("mesh"))
+        for (const char* k : {"min_dihedral_deg", "shoulder_edges_along"})
+          if (s["mesh"].contains(k)) row[k] = s["mesh"][k];
+      if (!std::isnan(m.alpha_static) && s.contains("steady")) {  // a steady run of a static mesh study
+        row["alpha_deg"] = m.alpha_static;
+        for (const char* k : {"cm", "iterations", "residual_drop_orders", "seconds"})
+          if (s["steady"].contains(k)) row[k] = s["steady"][k];
+        if (s["steady"].contains("stopped_by")) row["stopped_by"] = s["steady"]["stopped_by"];
+      }
     } else {
       row["status"] = "not run";
     }
     // A run at a stationary limit cycle has not settled: its cycle's mean (alpha_trim_deg in its
     // row) is no trim, and the study does not count it (study_verdict.hpp).
-    const bool met = row.contains("alpha_trim_deg") && row["alpha_trim_deg"].is_number() &&
-                     row.contains("criterion_met") && row["criterion_met"] == true;
+    // A steady run has met its criterion when it converged (status "complete": not stopped by
+    // steady.max_iterations); its Cm enters its level's static trim.
+    const bool steady_run = !std::isnan(m.alpha_static);
+    const bool met = steady_run ? row["status"] == "complete"
+                                : row.contains("alpha_trim_deg") && row["alpha_trim_deg"].is_number() &&
+                                      row.contains("criterion_met") && row["criterion_met"] == true;
     all_met = all_met && met;
-    if (met) trims.push_back(row["alpha_trim_deg"]);
+    if (met && !steady_run) trims.push_back(row["alpha_trim_deg"]);
     rows.push_back(row);
   }
   json out{{"study", name}, {"kind", kind}, {"file", path}, {"runs", rows}};
@@ -359,17 +405,12 @@ json run_study(const std::string& path, int parallel_override, const std::string
     out["trim_mean_deg"] = mean;
     out["trim_spread_deg"] = *hi - *lo;
   }
-  if (kind == "mesh" && all_met && rows.size() >= 3) {
-    // Finest first, by cell count; Richardson on the finest three.
-    std::vector<json> byn(rows.begin(), rows.end());
-    std::sort(byn.begin(), byn.end(), [](const json& a, const json& b) { return a["cells"].get<double>() > b["cells"].get<double>(); });
-    const GridConvergence g = grid_convergence(byn[0]["alpha_trim_deg"], byn[1]["alpha_trim_deg"], byn[2]["alpha_trim_deg"],
-                                               byn[0]["cells"], byn[1]["cells"], byn[2]["cells"]);
-    out["richardson"] = {{"r21", g.r21}, {"r32", g.r32}, {"observed_order", g.observed_order},
-                         {"alpha_trim_extrapolated_deg", g.extrapolated}, {"gci_fine", g.gci_fine},
-                         {"gci_fine_deg", g.gci_fine * std::abs(byn[0]["alpha_trim_deg"].get<double>())},
-                         {"oscillatory", g.oscillatory}, {"order_iteration_converged", g.converged},
-                         {"method", "Celik et al., J. Fluids Eng. 130 (2008) 078001"}};
+  if (kind == "mesh") {
+    const std::string trim_from = mesh_study_trim_from(path, st);
+    out["trim_from"] = trim_from;
+    if (trim_from == "static") out["static_angles_deg"] = mesh_study_static_angles(path, st);
+    out["levels"] = mesh_study_level_rows(mesh_study_levels(path, st), rows, trim_from);
+    if (const json r = mesh_study_richardson(out["levels"]); !r.is_null()) out["richardson"] = r;
   }
   const bool stopped = g_study_stop || !interrupted.empty();
   out["status"] = stopped ? "interrupted" : all_met ? "complete" : "incomplete";
@@ -380,32 +421,51 @@ json run_study(const std::string& path, int parallel_override, const std::string
   io::write_file_atomic(dir + "/study.json", out.dump(2) + "\n");
   std::ofstream csv(dir + "/study.csv");
   csv << "run,initial_alpha_deg,level,cells,status,criterion_met,stopped_by,alpha_trim_deg,limit_cycle_amplitude_deg,steps,"
-         "physical_time,wall_seconds\n";
+         "physical_time,wall_seconds,alpha_deg,cm\n";
   auto field = [](const json& r, const char* k) { return r.contains(k) ? (r[k].is_string() ? r[k].get<std::string>() : r[k].dump()) : std::string(); };
   for (const auto& r : rows)
     csv << field(r, "run") << "," << field(r, "initial_alpha_deg") << "," << field(r, "level") << "," << field(r, "cells") << ","
         << field(r, "status") << "," << field(r, "criterion_met") << "," << field(r, "stopped_by") << ","
         << field(r, "alpha_trim_deg") << "," << field(r, "limit_cycle_amplitude_deg") << ","
-        << field(r, "steps") << "," << field(r, "physical_time") << "," << field(r, "wall_seconds") << "\n";
+        << field(r, "steps") << "," << field(r, "physical_time") << "," << field(r, "wall_seconds") << ","
+        << field(r, "alpha_deg") << "," << field(r, "cm") << "\n";
   io::close_checked(csv, dir + "/study.csv");
-  std::cout << "\n" << std::left << std::setw(28) << "run" << std::setw(14) << "status" << std::setw(16) << "alpha_trim_deg"
-            << std::setw(8) << "steps" << std::setw(10) << "time" << "wall s\n";
   auto shown = [&](const json& r, const char* k, int digits) {  // the console table's numbers, rounded
     if (!r.contains(k) || !r[k].is_number_float()) return field(r, k);
     std::ostringstream v;
     v << std::setprecision(digits) << r[k].get<double>();
     return v.str();
   };
-  for (const auto& r : rows)
+  const bool steady_runs = out.value("trim_from", "") == "static";  // (a static mesh study: steady runs)
+  std::cout << "\n" << std::left << std::setw(28) << "run" << std::setw(14) << "status";
+  if (steady_runs)
+    std::cout << std::setw(10) << "alpha_deg" << std::setw(16) << "Cm" << std::setw(12) << "iterations" << "s\n";
+  else
+    std::cout << std::setw(16) << "alpha_trim_deg" << std::setw(8) << "steps" << std::setw(10) << "time" << "wall s\n";
+  for (const auto& r : rows) {
     std::cout << std::setw(28) << field(r, "run") << std::setw(14)
-              << (field(r, "stopped_by") == "limit_cycle" ? "limit cycle" : field(r, "status")) << std::setw(16)
-              << shown(r, "alpha_trim_deg", 8) << std::setw(8) << field(r, "steps") << std::setw(10)
-              << shown(r, "physical_time", 5) << shown(r, "wall_seconds", 5) << "\n";
+              << (field(r, "stopped_by") == "limit_cycle" ? "limit cycle" : field(r, "status"));
+    if (steady_runs)
+      std::cout << std::setw(10) << field(r, "alpha_deg") << std::setw(16) << shown(r, "cm", 6) << std::setw(12)
+                << field(r, "iterations") << shown(r, "seconds", 5) << "\n";
+    else
+      std::cout << std::setw(16) << shown(r, "alpha_trim_deg", 8) << std::setw(8) << field(r, "steps") << std::setw(10)
+                << shown(r, "physical_time", 5) << shown(r, "wall_seconds", 5) << "\n";
+  }
   std::cout << std::right;
   if (out.contains("trim_spread_deg"))
     std::cout << "trim angle: mean " << out["trim_mean_deg"].get<double>() << " deg, spread "
               << out["trim_spread_deg"].get<double>() << " deg over " << trims.size() << " runs\n";
-  if (out.contains("richardson"))
+  if (out.contains("levels")) {
+    std::cout << "\n" << std::left << std::setw(16) << "level" << std::setw(10) << "cells" << std::setw(10) << "min dih"
+              << std::setw(10) << "shoulder" << "alpha_trim_deg\n";
+    for (const auto& l : out["levels"])
+      std::cout << std::setw(16) << field(l, "level") << std::setw(10) << field(l, "cells") << std::setw(10)
+                << shown(l, "min_dihedral_deg", 4) << std::setw(10) << shown(l, "shoulder_edges_along", 3)
+                << (l.contains("alpha_trim_deg") ? shown(l, "alpha_trim_deg", 8) : "- (" + field(l, "why_no_trim") + ")") << "\n";
+    std::cout << std::right;
+  }
+  if (out.contains("richardson") && out["richardson"]["observed_order"].is_number())
     std::cout << "Richardson: observed order " << out["richardson"]["observed_order"].get<double>() << ", extrapolated "
               << out["richardson"]["alpha_trim_extrapolated_deg"].get<double>() << " deg, GCI(fine) "
               << 100 * out["richardson"]["gci_fine"].get<double>() << " % ("

@@ -7,9 +7,13 @@
 //   initial_angle: every run met its criterion and the trims spread by at most
 //     kInitialAngleSpreadDeg (the trim is a property of the body, not of the release);
 //   mesh: every run met its criterion, the finest three levels converge monotonically (not
-//     oscillatory) and GCI(fine) is at most kMeshGciDeg (Celik et al. 2008);
+//     oscillatory), GCI(fine) is at most kMeshGciDeg, their refinement ratios are at least
+//     kMeshRatioMin (Celik et al. 2008: "desirable that r be greater than 1.3") and no level's
+//     minimum dihedral angle is below kMeshMinDihedralDeg (the mesher's quality bound);
 //   short runs (max_steps: a smoke test of the chain, no trims): none failed.
 // A run stopped at a limit cycle has not met its criterion: its cycle's mean is no trim.
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,6 +22,8 @@ namespace ft::app {
 inline constexpr double kCasesSpreadDeg = 0.02;
 inline constexpr double kInitialAngleSpreadDeg = 0.05;
 inline constexpr double kMeshGciDeg = 0.3;
+inline constexpr double kMeshRatioMin = 1.3;
+inline constexpr double kMeshMinDihedralDeg = 12.0;
 
 struct StudyVerdict {
   std::string threshold;
@@ -51,11 +57,20 @@ inline StudyVerdict study_verdict(const nlohmann::ordered_json& study) {
   }
   if (kind == "mesh") {
     const json r = get(study, "richardson");
+    double worst_dihedral = INFINITY;  // over the levels that report it
+    for (const auto& l : study.value("levels", json::array()))
+      if (get(l, "min_dihedral_deg").is_number()) worst_dihedral = std::min(worst_dihedral, l["min_dihedral_deg"].get<double>());
     v.threshold = "every run met its trim criterion; the finest three levels converge monotonically; GCI(fine) <= " +
-                  json(kMeshGciDeg).dump() + " deg (measured: extrapolated trim, GCI(fine) [deg], oscillatory)";
-    v.measured = {get(r, "alpha_trim_extrapolated_deg"), get(r, "gci_fine_deg"), get(r, "oscillatory")};
+                  json(kMeshGciDeg).dump() + " deg; refinement ratios >= " + json(kMeshRatioMin).dump() +
+                  "; minimum dihedral angle >= " + json(kMeshMinDihedralDeg).dump() +
+                  " deg (measured: extrapolated trim, GCI(fine) [deg], oscillatory, r21, r32, minimum dihedral [deg])";
+    v.measured = {get(r, "alpha_trim_extrapolated_deg"), get(r, "gci_fine_deg"), get(r, "oscillatory"), get(r, "r21"), get(r, "r32"),
+                  std::isfinite(worst_dihedral) ? json(worst_dihedral) : json()};
+    auto at_least = [&](const char* k, double lo) { return get(r, k).is_number() && get(r, k).get<double>() >= lo; };
     const json gci = get(r, "gci_fine_deg");
-    v.passed = complete && r.is_object() && get(r, "oscillatory") == false && gci.is_number() && gci.get<double>() <= kMeshGciDeg;
+    v.passed = complete && r.is_object() && get(r, "oscillatory") == false && gci.is_number() &&
+               gci.get<double>() <= kMeshGciDeg && at_least("r21", kMeshRatioMin) && at_least("r32", kMeshRatioMin) &&
+               !(worst_dihedral < kMeshMinDihedralDeg);
     return v;
   }
   v.threshold = "every run met its trim criterion";

@@ -11,11 +11,13 @@ add_executable(unit_tests
   test_taylor_maccoll.cpp
   test_grid_convergence.cpp
   test_study_verdict.cpp
+  test_mesh_study.cpp
   test_sweep_angles.cpp
   test_steady.cpp
   test_checkpoint.cpp
   test_inputs.cpp
   ${CMAKE_SOURCE_DIR}/app/resume_check.cpp
+  ${CMAKE_SOURCE_DIR}/app/mesh_study.cpp
 )
 target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")

@@ -237,6 +237,28 @@ echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \
 expect_error "study: unknown key" 2 'key "initial_angle_deg": unknown key (did you mean "initial_angles_deg"?)' \
   "$exe" study "$work/study_typo.json" --out "$work/study_typo"
 
+# A mesh study from static trims on a family of its own (mesh keys per level, very coarse here):
+# one steady run per level and angle, each level's trim from its Cm, Richardson over the three.
+cat >"$work/static_base.json" <<JSON
+{ "name": "st", "mesh": { "level": "coarse" }, "flow": { "reference_velocity": "freestream" },
+  "steady": { "solver": "lu_sgs", "first_order_iterations": 10, "residual_orders": 1, "cm_window": 100000, "max_iterations": 200 } }
+JSON
+echo "{ \"kind\": \"mesh\", \"base_case\": \"$work/static_base.json\", \"trim_from\": \"static\", \"static_angles_deg\": [14, 34],
+        \"levels\": [ {\"name\": \"x1\", \"mesh\": {\"level\": \"custom\", \"size_scale\": 2.7}},
+                      {\"name\": \"x2\", \"mesh\": {\"level\": \"custom\", \"size_scale\": 2.1}},
+                      {\"name\": \"x3\", \"mesh\": {\"level\": \"custom\", \"size_scale\": 1.62}} ], \"parallel\": 2 }" >"$work/static.json"
+"$exe" study "$work/static.json" --out "$work/static" --json >"$work/static.log" 2>&1
+check "static mesh study: a steady run per level and angle" test "$(grep -c '"run": "st_' "$work/static/study.json")" = 6
+check "static mesh study: the runs are fixed" grep -q '"mode": "fixed"' "$work/static/st_x2_alpha34/case.json"
+check "static mesh study: one mesh per level, made once" test "$(ls "$work/static/mesh_cache"/*.ftm | wc -l)" = 3
+check "static mesh study: each level has its trim" test "$(tail -n 1 "$work/static.log" | grep -o '"alpha_trim_deg":' | wc -l)" = 3
+check "static mesh study: extrapolated" grep -q '"alpha_trim_extrapolated_deg": [0-9]' "$work/static/study.json"
+check "report of a static mesh study" "$exe" report "$work/static"
+check "static mesh study: its levels in the report" grep -q '<h2[^>]*>Levels' "$work/static/index.html"
+echo "{ \"kind\": \"mesh\", \"base_case\": \"$work/static_base.json\", \"levels\": [\"coarse\", \"fine\"] }" >"$work/study_two.json"
+expect_error "mesh study: three levels at least" 2 'key "levels": at least three mesh levels' \
+  "$exe" study "$work/study_two.json" --out "$work/study_two"
+
 # A short first-order steady run on the coarse capsule: it runs, writes its history and loads.
 cat >"$work/steady.json" <<JSON
 { "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },

@@ -12,7 +12,9 @@ json study(const std::string& kind, double spread, const std::string& status = "
 }
 json mesh_study(double gci_deg, bool oscillatory) {
   json s = study("mesh", 0.5);
-  s["richardson"] = {{"alpha_trim_extrapolated_deg", 24.1}, {"gci_fine_deg", gci_deg}, {"oscillatory", oscillatory}};
+  s["richardson"] = {{"alpha_trim_extrapolated_deg", 24.1}, {"gci_fine_deg", gci_deg}, {"oscillatory", oscillatory},
+                     {"r21", 1.35}, {"r32", 1.33}};
+  s["levels"] = {{{"level", "a"}, {"min_dihedral_deg", 13.1}}, {{"level", "b"}, {"min_dihedral_deg", 12.4}}};
   return s;
 }
 }  // namespace
@@ -40,6 +42,16 @@ TEST(StudyVerdict, AMeshStudyPassesOnlyMonotoneWithASmallGci) {
   EXPECT_FALSE(study_verdict(mesh_study(1.345, false)).passed);
   json no_richardson = study("mesh", 0.1);                     // fewer than three levels met their criterion
   EXPECT_FALSE(study_verdict(no_richardson).passed);
+}
+
+TEST(StudyVerdict, AMeshStudyFailsOnLevelsTooCloseOrOnSlivers) {
+  json close = mesh_study(0.2, false);
+  close["richardson"]["r21"] = 1.26;  // 2^(1/3): the named levels' ratio, below Celik's 1.3
+  EXPECT_FALSE(study_verdict(close).passed);
+  json slivers = mesh_study(0.2, false);
+  slivers["levels"][1]["min_dihedral_deg"] = 9.5;
+  EXPECT_FALSE(study_verdict(slivers).passed);
+  EXPECT_EQ(study_verdict(slivers).measured[5], json(9.5));
 }
 
 TEST(StudyVerdict, ShortRunsOnlyHaveToEndWithoutFailing) {

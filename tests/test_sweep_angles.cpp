@@ -2,6 +2,8 @@
 // (solver/run/static_trim.hpp), up and down.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "run/static_trim.hpp"
 #include "sweep_angles.hpp"
 
@@ -58,4 +60,22 @@ TEST(StaticTrim, NoneWhereCmRisesThroughZeroOrKeepsItsSign) {
   EXPECT_FALSE(stable_trim_between(24.0, 1e-3, 25.0, 5e-4));
   EXPECT_FALSE(stable_trim_between(24.0, -1e-3, 25.0, -2e-3));
   EXPECT_FALSE(stable_trim_between(24.0, 0.0, 25.0, -1e-3));   // zero at the lower angle: the pair below has it
+}
+
+TEST(StaticTrim, ThreeAnglesGiveTheZeroOfTheirQuadratic) {
+  // Cm = 0.004 (24.3 - a) - 0.0005 (a - 24)^2 + ... exactly quadratic: its zero in (24, 26).
+  auto cm = [](double a) { return 0.004 * (24.3 - a) - 0.0005 * (a - 24.0) * (a - 24.0); };
+  const double b = 0.004 / 0.0005;  // (a-24)^2 + 8 (a-24) - 2.4 = 0  ->  a - 24 = -4 + sqrt(16 + 2.4)
+  const double exact = 24.0 - b / 2 + std::sqrt(b * b / 4 + 0.3 * 0.004 / 0.0005);
+  const auto q = ft::run::stable_trim_of({22.0, 24.0, 26.0}, {cm(22.0), cm(24.0), cm(26.0)});
+  ASSERT_TRUE(q);
+  EXPECT_NEAR(*q, exact, 1e-11);
+  const auto lin = stable_trim_between(24.0, cm(24.0), 26.0, cm(26.0));
+  EXPECT_GT(std::abs(*lin - exact), 1e-3);  // the line through the bracket alone misses it
+  // Two angles: the line; none without a + to - change.
+  EXPECT_EQ(*ft::run::stable_trim_of({24.0, 26.0}, {cm(24.0), cm(26.0)}), *lin);
+  EXPECT_FALSE(ft::run::stable_trim_of({22.0, 24.0, 26.0}, {1e-3, 2e-3, 3e-3}));
+  // The bracket at the top: the neighbour below is the third point, the same quadratic.
+  const auto top = ft::run::stable_trim_of({20.0, 22.0, 24.0, 26.0}, {cm(20.0), cm(22.0), cm(24.0), cm(26.0)});
+  EXPECT_NEAR(*top, exact, 1e-11);
 }

@@ -10,7 +10,7 @@ namespace ft::app::report {
 namespace {
 
 std::string study_kind_text(const std::string& kind) {
-  return kind == "cases" ? "the note's cases" : kind == "initial_angle" ? "initial angles" : kind == "mesh" ? "three meshes" : kind;
+  return kind == "cases" ? "the note's cases" : kind == "initial_angle" ? "initial angles" : kind == "mesh" ? "mesh levels" : kind;
 }
 
 Answer study_answer(const json& st) {
@@ -21,13 +21,17 @@ Answer study_answer(const json& st) {
   std::vector<double> trims;
   size_t cycles = 0, failed = 0, short_or_open = 0;
   double wall = 0;
+  const bool steady_runs = value_text(at(st, "trim_from")) == "static";  // a static mesh study's runs
   for (const auto& run : runs) {
-    const bool met = at(run, "criterion_met") == true && at(run, "alpha_trim_deg").is_number();
-    if (met) trims.push_back(run["alpha_trim_deg"].get<double>());
-    else if (value_text(at(run, "stopped_by")) == "limit_cycle") ++cycles;
+    const bool met = steady_runs ? value_text(at(run, "status")) == "complete"
+                                 : at(run, "criterion_met") == true && at(run, "alpha_trim_deg").is_number();
+    if (met && !steady_runs) trims.push_back(run["alpha_trim_deg"].get<double>());
+    else if (met) {  // a converged steady run: its Cm is in its level's row
+    } else if (value_text(at(run, "stopped_by")) == "limit_cycle") ++cycles;
     else if (value_text(at(run, "status")) == "failed" || value_text(at(run, "status")) == "not run") ++failed;
     else ++short_or_open;
     if (std::isfinite(number(run, "wall_seconds"))) wall += number(run, "wall_seconds");
+    else if (std::isfinite(number(run, "seconds"))) wall += number(run, "seconds");  // a steady run's
   }
   const std::string n_runs = std::to_string(runs.size()) + " run" + (runs.size() == 1 ? "" : "s");
   if (st.contains("max_steps")) {
@@ -40,7 +44,12 @@ Answer study_answer(const json& st) {
     a.label = "Trim angle of attack, mesh-independent (Richardson extrapolation)";
     a.headline = "alpha_trim = " + fixed(number(rr, "alpha_trim_extrapolated_deg"), 2) + "° (GCI " +
                  fixed(number(rr, "gci_fine_deg"), 2) + "° on the finest mesh)";
-    a.lines.push_back("From the three meshes' trims by Richardson extrapolation (" + value_text(at(rr, "method")) +
+    a.lines.push_back(std::string(value_text(at(st, "trim_from")) == "static"
+                                      ? "Each level's trim from its steady Cm at " + value_text(at(st, "static_angles_deg")) +
+                                            " deg (Cm = 0 on the quadratic through the three angles around the change of sign); "
+                                      : "Each level's trim from a free oscillation; ") +
+                      "the finest three levels " + value_text(at(rr, "levels")) + " by Richardson extrapolation (" +
+                      value_text(at(rr, "method")) +
                       "): observed order " + fixed(number(rr, "observed_order"), 2) + ", refinement ratios " +
                       fixed(number(rr, "r21"), 2) + " and " + fixed(number(rr, "r32"), 2) + "; GCI_fine = " +
                       fixed(100 * number(rr, "gci_fine"), 2) + " % of the finest mesh's trim.");
@@ -52,6 +61,14 @@ Answer study_answer(const json& st) {
       a.tone = "warn";
       a.lines.push_back("The iteration for the observed order did not converge.");
     }
+  } else if (kind == "mesh" && at(st, "levels").is_array()) {
+    a.tone = status == "interrupted" ? "warn" : "bad";
+    a.label = "No mesh-independent trim angle";
+    a.headline = "No Richardson extrapolation";
+    for (const auto& l : st["levels"])
+      if (!at(l, "alpha_trim_deg").is_number())
+        a.lines.push_back("Level " + value_text(at(l, "level")) + " has no trim: " + value_text(at(l, "why_no_trim")) + ".");
+    if (a.lines.empty()) a.lines.push_back("The finest three levels' trims do not differ: nothing to extrapolate.");
   } else if (!trims.empty()) {
     const auto [lo, hi] = std::minmax_element(trims.begin(), trims.end());
     double mean = 0;
@@ -72,7 +89,8 @@ Answer study_answer(const json& st) {
     }
     if (short_or_open + failed > 0) {
       a.tone = a.tone == "ok" ? "warn" : a.tone;
-      a.lines.push_back(std::to_string(short_or_open + failed) + " of " + n_runs + " did not reach a trim (" + std::to_string(failed) +
+      a.lines.push_back(std::to_string(short_or_open + failed) + " of " + n_runs +
+                        (steady_runs ? " did not converge (" : " did not reach a trim (") + std::to_string(failed) +
                         " failed or not run); see the table.");
     }
   }
@@ -97,23 +115,51 @@ json report_study(const fs::path& dir, const json& st) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::pair<std::string, fs::path>> histories;
   const json runs = at(st, "runs").is_array() ? st["runs"] : json::array();
+  const bool steady_runs = value_text(at(st, "trim_from")) == "static";  // a static mesh study's runs
   for (const auto& run : runs) {
     const std::string stopped = value_text(at(run, "stopped_by"));
     const std::string decided = at(run, "criterion_met") == true ? "criterion met"
                                 : stopped == "limit_cycle"        ? "limit cycle (not a trim)"
                                 : stopped == "max_steps"          ? "step limit"
                                                                   : stopped;
-    rows.push_back({value_text(at(run, "run")), fixed(number(run, "initial_alpha_deg"), 2), value_text(at(run, "level")),
-                    value_text(at(run, "cells")), value_text(at(run, "status")), decided,
-                    at(run, "criterion_met") == true ? fixed(number(run, "alpha_trim_deg"), 3) : "-",
-                    fixed(number(run, "final_alpha_deg"), 3), value_text(at(run, "steps")),
-                    sig(number(run, "physical_time"), 4), fixed(number(run, "wall_seconds"), 0)});
+    if (steady_runs)
+      rows.push_back({value_text(at(run, "run")), value_text(at(run, "level")), value_text(at(run, "cells")),
+                      fixed(number(run, "alpha_deg"), 2), value_text(at(run, "status")), stopped, sig(number(run, "cm"), 5),
+                      value_text(at(run, "iterations")), fixed(number(run, "residual_drop_orders"), 1),
+                      fixed(number(run, "seconds"), 0)});
+    else
+      rows.push_back({value_text(at(run, "run")), fixed(number(run, "initial_alpha_deg"), 2), value_text(at(run, "level")),
+                      value_text(at(run, "cells")), value_text(at(run, "status")), decided,
+                      at(run, "criterion_met") == true ? fixed(number(run, "alpha_trim_deg"), 3) : "-",
+                      fixed(number(run, "final_alpha_deg"), 3), value_text(at(run, "steps")),
+                      sig(number(run, "physical_time"), 4), fixed(number(run, "wall_seconds"), 0)});
     const fs::path h = dir / value_text(at(run, "run")) / "history_motion.csv";
     if (fs::exists(h)) histories.push_back({value_text(at(run, "run")), h});
   }
-  r.table({"run", "initial alpha [deg]", "mesh level", "cells", "status", "stopped by", "alpha_trim [deg]", "alpha at the end [deg]",
-           "steps", "t [D/U_ref]", "wall [s]"},
-          rows, 4);
+  if (steady_runs)
+    r.table({"run", "mesh level", "cells", "alpha [deg]", "status", "stopped by", "Cm", "iterations", "residual down [orders]", "[s]"},
+            rows, 4);
+  else
+    r.table({"run", "initial alpha [deg]", "mesh level", "cells", "status", "stopped by", "alpha_trim [deg]", "alpha at the end [deg]",
+             "steps", "t [D/U_ref]", "wall [s]"},
+            rows, 4);
+  if (kind == "mesh" && at(st, "levels").is_array()) {
+    r.heading("Levels");
+    const bool from_static = value_text(at(st, "trim_from")) == "static";
+    std::vector<std::vector<std::string>> level_rows;
+    for (const auto& l : st["levels"]) {
+      std::string cms;
+      if (from_static && at(l, "cm").is_array())
+        for (size_t i = 0; i < l["cm"].size(); ++i)
+          cms += (i ? ", " : "") + fixed(l["alpha_deg"][i].get<double>(), 1) + ": " + sig(l["cm"][i].get<double>(), 4);
+      level_rows.push_back({value_text(at(l, "level")), value_text(at(l, "cells")), fixed(number(l, "min_dihedral_deg"), 2),
+                            fixed(number(l, "shoulder_edges_along"), 1), from_static ? cms : "-",
+                            at(l, "alpha_trim_deg").is_number() ? fixed(number(l, "alpha_trim_deg"), 3)
+                                                                : "- (" + value_text(at(l, "why_no_trim")) + ")"});
+    }
+    r.table({"level", "cells", "min dihedral [deg]", "edges along the shoulder", "Cm at alpha [deg]", "alpha_trim [deg]"},
+            level_rows);
+  }
   r.heading("Pictures");
   double mean = 0;  // of the runs that met their criterion, as in the answer
   size_t met = 0;
@@ -133,12 +179,14 @@ json report_study(const fs::path& dir, const json& st) {
     if (at(run, "criterion_met") == true && at(run, "alpha_trim_deg").is_number()) {
       if (kind == "initial_angle" && at(run, "initial_alpha_deg").is_number())
         trims.x.push_back(run["initial_alpha_deg"]), trims.y.push_back(run["alpha_trim_deg"]);
-      if (kind == "mesh" && number(run, "cells") > 0)
-        trims.x.push_back(std::cbrt(1.0 / number(run, "cells"))), trims.y.push_back(run["alpha_trim_deg"]);
     }
+  if (kind == "mesh")  // the levels' trims (a free run's, or a level's static trim)
+    for (const auto& l : at(st, "levels").is_array() ? st["levels"] : json::array())
+      if (at(l, "alpha_trim_deg").is_number() && number(l, "cells") > 0)
+        trims.x.push_back(std::cbrt(1.0 / number(l, "cells"))), trims.y.push_back(l["alpha_trim_deg"]);
   if ((kind == "initial_angle" || kind == "mesh") && trims.x.empty())
     r.paragraph("No chart of the trim angle against the " + std::string(kind == "mesh" ? "mesh size" : "initial angle") +
-                ": no run met its criterion.", "subtitle");
+                (kind == "mesh" ? ": no level has a trim." : ": no run met its criterion."), "subtitle");
   else if (kind == "initial_angle")
     r.picture("trim_vs_initial_angle.png", "Trim angle against the initial angle (runs that met their criterion)", [&](const std::string& png) {
       viz::Chart c{"Trim angle against initial angle", "initial alpha [deg]", "alpha_trim [deg]", {trims}};
