@@ -40,7 +40,8 @@ WHAT = {
     "steady_machine_level": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (coarse)",
     "steady_machine_level_medium": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (medium)",
     "five_cases": "the note's five damping/inertia cases give the same trim",
-    "mesh_sensitivity": "trim on three mesh levels, Richardson extrapolation and GCI",
+    "mesh_sensitivity": "free-oscillation trim on the three named mesh levels, Richardson extrapolation and GCI",
+    "mesh_resolved": "static trim on four shoulder-resolved mesh levels (ratio 1.3), Richardson extrapolation and GCI",
     "initial_angles": "the trim does not depend on the initial angle",
 }
 

@@ -93,7 +93,8 @@ if [ "$profile" = full ]; then
   description="The thresholds' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
 meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, steady flows to 10 orders from 15 to 30 deg \
-(coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
+(coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
+shoulder-resolved levels; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
   step mms               "$exe" verify mms --json
   step freestream_fixed  "$exe" verify freestream-fixed --json
@@ -116,6 +117,9 @@ meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, 
   step steady_machine_level_medium "$exe" sweep cases/steady_machine_level.json --level medium --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level_medium"
   step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
   step mesh_sensitivity  "$exe" study cases/study_mesh_sensitivity.json --out "$out/mesh_sensitivity" --json
+  # Four levels that resolve the shoulder, three steady angles each, the longest step: one thread
+  # per run, two runs at once (the LU-SGS sweeps are serial).
+  step mesh_resolved     "$exe" study cases/study_mesh_resolved.json --out "$out/mesh_resolved" --parallel 2 --json
   # Eight members of about equal length: two at a time on one thread each (the same bits as on
   # two threads), so the serial LU-SGS sweeps leave no core idle. The other studies' last member
   # would run alone on one thread.
