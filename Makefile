@@ -13,8 +13,10 @@
 #                kept, and the studies keep their finished members. make verify FRESH=1: from nothing.
 #   make verify QUICK=1  the same on coarse meshes with short runs, about 25 minutes, in
 #                reports/verify/quick/ (CI runs it)
-#   make debug   Debug build with AddressSanitizer + UBSan in build-debug/, and its tests but the
-#                mesher, command-line and verification ones (minutes each in Debug)
+#   make debug   Debug build with AddressSanitizer + UBSan in build-debug/ of the unit tests (the
+#                solver, files, cases, studies' arithmetic) and their run; the file readers under
+#                the sanitizers are make fuzz's (the mesher, command-line and verification tests
+#                take minutes each in Debug)
 BUILD      ?= build
 BUILD_TYPE ?= Release
 NATIVE     ?= OFF
@@ -68,8 +70,10 @@ verify: build
 	verify/run_all.sh $(BUILD)/bin/freetrim reports/verify/$(PROFILE) $(PROFILE) $(if $(FRESH),fresh)
 
 debug:
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp $(MAKE) test BUILD=build-debug \
-	  BUILD_TYPE=Debug SANITIZE=ON TEST_EXCLUDE='^Mesher|^cli|^verify_|^bench_'
+	$(MAKE) configure BUILD=build-debug BUILD_TYPE=Debug SANITIZE=ON
+	cmake --build build-debug -j$(JOBS) --target unit_tests
+	cd build-debug && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	  ctest --output-on-failure -j$(JOBS) -L unit
 
 # docs/bad_inputs.md: what each bad input gets, from the runs of tests/bad_inputs_test.sh.
 bad-inputs-table: build

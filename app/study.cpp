@@ -277,7 +277,9 @@ json run_study(const std::string& path, int parallel_override, const std::string
     throw FolderError("study folder " + dir + ": the runs " + list_of(which, 4) +
                       " were made with another case; choose another --out, or add --force to run them again");
   }
-  const int threads = std::max(1, omp_get_num_procs() / parallel);
+  // The cores shared out, but never more threads than the caller allows (OMP_NUM_THREADS: make
+  // verify's quick profile runs a study beside another step, one thread each).
+  const int threads = std::max(1, std::min(omp_get_max_threads(), omp_get_num_procs() / parallel));
   // The runs of one mesh level (a static mesh study's angles) read one mesh: the caller's cache
   // (FREETRIM_MESH_CACHE, as make verify sets it) or the study folder's own.
   const char* cache_env = std::getenv("FREETRIM_MESH_CACHE");

@@ -27,7 +27,8 @@ vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_IO_LIBRARIES})
 # ctest runs two tests at once on the 2-core machines: each test gets one OpenMP thread, since
 # oversubscribed OpenMP threads spin-wait and slow everything several-fold.
 set(FREETRIM_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+# (label "unit": what `make debug` runs under the sanitizers)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}" LABELS unit)
 
 # Tests that mesh with CGAL (seconds each): the mesher's contract on real capsule meshes.
 add_executable(mesher_tests test_mesher.cpp)
@@ -41,24 +42,13 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:
 # make verify's resumption (verify/run_all.sh) with a stand-in for the programs: seconds.
 add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 
-# Small versions of the verification programs (the full ones run in `make verify`).
-add_test(NAME verify_freestream_fixed_coarse
-         COMMAND freetrim verify freestream-fixed --level coarse --steps 100)
+# The verification programs themselves (MMS, free-stream preservation, cones, moving meshes,
+# temporal order, ...) are `make verify`'s: `make verify QUICK=1` runs each on the coarse mesh
+# against its threshold (CI runs it after these tests). Here: the benchmark's contract only.
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
-add_test(NAME verify_mms_coarse COMMAND freetrim verify mms --level coarse)
-# The cones on the coarse mesh alone, not fully converged: the 2 % bound holds on the finest level
-# of `make verify` (fine); the coarse level's station error must stay within 3 % (last line: the JSON).
-add_test(NAME verify_cone15_coarse COMMAND freetrim verify cone15 --level coarse --steps 800 --json)
-add_test(NAME verify_freestream_moving_coarse COMMAND freetrim verify freestream-moving --level coarse --steps 40)
-add_test(NAME verify_cone20_coarse COMMAND freetrim verify cone20 --level coarse --steps 1000 --json)
-set_tests_properties(verify_cone15_coarse verify_cone20_coarse PROPERTIES
-                     PASS_REGULAR_EXPRESSION "\"rel_error\":0\\.0[0-2][0-9]")
-add_test(NAME verify_temporal_order_coarse COMMAND freetrim verify temporal-order --level coarse --steps 3)
 
-set_tests_properties(cli bad_inputs verify_freestream_fixed_coarse verify_mms_coarse verify_cone15_coarse
-                     verify_cone20_coarse verify_freestream_moving_coarse verify_temporal_order_coarse bench_smoke
-                     PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+set_tests_properties(cli bad_inputs bench_smoke PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 # Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
 # (docs/platform.md), run with DISPLAY unset.

@@ -14,6 +14,9 @@ cat >"$mock" <<EOF
 # stand-in for freetrim (run_all_test.sh)
 [ "\$1" = report ] && exec "$real" "\$@"
 echo "\$*" >>"$calls"
+echo "begin \$1 \$2 threads=\${OMP_NUM_THREADS:-all}" >>"$work/order.log"
+[ -n "\${MOCK_SLEEP:-}" ] && [ "\$1" != mesh ] && sleep "\$MOCK_SLEEP"
+echo "end \$1 \$2" >>"$work/order.log"
 [ "\$1" = mesh ] && { echo '{"nodes":1,"cells":1,"body_faces":1,"min_dihedral_deg":1,"max_dihedral_deg":1,"min_radius_ratio":1,"max_body_vertex_error":1,"fluid_volume_mesh":1,"fluid_volume_exact":1}'; exit 0; }
 out=""; prev=""; for a in "\$@"; do [ "\$prev" = --out ] && out=\$a; prev=\$a; done
 # a study's or sweep's folder: what it held when asked (one line), then mark it as made here
@@ -69,10 +72,22 @@ grep -q made_by_mock "$calls" && fail "fresh: a folder was kept"
 echo "fresh: every step ran"
 
 out="$work/quick"
-call quick; call quick
+call quick; : >"$work/order.log"; MOCK_SLEEP=1 call quick
 [ "$(steps_run)" -ge 5 ] || fail "the quick profile's second call ran $(steps_run) steps"
 grep -q made_by_mock "$calls" && fail "the quick profile kept a folder"
 echo "quick: always recomputed"
+# Two steps at a time, never three, each on one thread; bench by itself on every core; the
+# profile lists the steps in the script's order, whatever order they ended in.
+most=$(awk '$1 == "begin" && $2 != "mesh" {n++; if (n > m) m = n} $1 == "end" && $2 != "mesh" {n--} END {print m}' "$work/order.log")
+[ "$most" = 2 ] || fail "the quick profile ran $most steps at once: $(cat "$work/order.log")"
+grep -q '^begin bench .* threads=all$' "$work/order.log" || fail "bench did not have every core"
+awk '/^begin bench/ {b = NR} /^end bench/ {e = NR} END {exit !(e == b + 1)}' "$work/order.log" || fail "bench ran beside another step"
+grep '^begin verify' "$work/order.log" | grep -v -q 'threads=1$' && fail "a step beside another had more than one thread"
+recorded=$(python3 -c "import json; print(' '.join(s['name'] for s in json.load(open('$out/profile.json'))['steps']))")
+# (the quick profile's steps are the script's last ones)
+listed=$(grep -oE '^  step [a-z0-9_]+' "$src/verify/run_all.sh" | awk '{print $2}' | tail -n "$(echo $recorded | wc -w)" | xargs)
+[ "$listed" = "$recorded" ] || fail "profile.json's steps ($recorded) are not in the script's order ($listed)"
+echo "quick: two steps at a time on one thread each, bench alone, listed in order"
 
 "$src/verify/run_all.sh" "$mock" "$out" full again >/dev/null 2>&1 && fail "a bad fourth argument was accepted"
 echo "PASSED"

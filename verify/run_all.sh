@@ -36,7 +36,6 @@ cd "$src"
 # The inputs every step's result depends on besides its command line (the case files in byte
 # order, so that the key does not depend on the locale).
 inputs=$({ cat "$exe"; find cases -maxdepth 1 -name '*.json' | LC_ALL=C sort | xargs cat; } | sha256sum | cut -d' ' -f1)
-steps=(); steps_ms=0
 t_start=$(date +%s%N)
 # command_text FREETRIM ARGS...: the step's command as a user types it (freetrim for the binary's
 # path, paths inside the repository relative to it), for profile.json and docs/verification.md.
@@ -51,8 +50,34 @@ ms_to_seconds() { printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)); }
 
 # step NAME COMMAND...: run it, stdout to OUT/NAME.log (its last line the JSON result), stderr to
 # OUT/NAME.err; its wall time and exit status are kept, and in OUT/NAME.step (lines: inputs key,
-# seconds, exit status, when it ended) for the full profile's next call.
+# seconds, exit status, when it ended) for the full profile's next call. Its entry of
+# profile.json and its milliseconds go to the scratch folder (a step may run in the background).
+#
+# The quick profile runs its steps two at a time, each on one thread: every program gives the
+# same bits on any number of threads (bench's identical_across_threads), and the serial LU-SGS
+# sweeps of the steady steps would leave the second core idle. A step named in `alone` (bench:
+# it measures speed) waits for the others and runs by itself on every core.
+scratch=$(mktemp -d); trap 'rm -rf "$scratch"' EXIT
+jobs_max=1; [ "$profile" = quick ] && jobs_max=2
+alone=" bench "
 kept=(); names=()
+run_step() {  # NAME KEY COMMAND...: the step itself (in the foreground or a background job)
+  local name=$1 key=$2; shift 2
+  local t0; t0=$(date +%s%N)
+  "$@" >"$out/$name.log" 2>"$out/$name.err"
+  local rc=$?
+  local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+  local seconds; seconds=$(ms_to_seconds "$ms")
+  echo "$ms" >"$scratch/$name.ms"
+  echo "{\"name\": \"$name\", \"command\": \"$(command_text "$@")\", \"seconds\": $seconds, \"exit\": $rc}" >"$scratch/$name.entry"
+  printf '%s\n%s\n%d\n%s\n' "$key" "$seconds" "$rc" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" >"$out/$name.step.tmp" &&
+    mv "$out/$name.step.tmp" "$out/$name.step"
+  # what it printed, in one piece beside the other job's
+  { echo "== $name: $*"
+    grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
+    printf '   (%s s, exit %d)\n' "$seconds" "$rc"; } >"$scratch/$name.console"
+  cat "$scratch/$name.console"
+}
 step() {
   local name=$1; shift
   names+=("$name")
@@ -62,8 +87,8 @@ step() {
   if [ "$profile" = full ] && [ "${#rec[@]}" = 4 ] && [ "${rec[0]}" = "$key" ] && [ "${rec[2]}" = 0 ] &&
      [ -s "$out/$name.log" ]; then
     echo "== $name: kept, finished in an earlier call on ${rec[3]} in ${rec[1]} s"
-    steps+=("{\"name\": \"$name\", \"command\": \"$(command_text "$@")\", \"seconds\": ${rec[1]}, \"exit\": 0, \"kept_from\": \"${rec[3]}\"}")
-    steps_ms=$((steps_ms + 10#${rec[1]/./}))
+    echo "{\"name\": \"$name\", \"command\": \"$(command_text "$@")\", \"seconds\": ${rec[1]}, \"exit\": 0, \"kept_from\": \"${rec[3]}\"}" >"$scratch/$name.entry"
+    echo $((10#${rec[1]/./})) >"$scratch/$name.ms"
     kept+=("$name")
     return
   fi
@@ -75,18 +100,15 @@ step() {
   if [ -n "$dir" ] && [ "$(cat "$dir/.inputs" 2>/dev/null)" != "$inputs" ]; then
     rm -rf "$dir"; mkdir -p "$dir"; echo "$inputs" >"$dir/.inputs"
   fi
-  echo "== $name: $*"
-  local t0; t0=$(date +%s%N)
-  "$@" >"$out/$name.log" 2>"$out/$name.err"
-  local rc=$?
-  local ms=$(( ($(date +%s%N) - t0) / 1000000 ))
-  local seconds; seconds=$(ms_to_seconds "$ms")
-  steps_ms=$((steps_ms + ms))
-  grep -E "PASSED|FAILED|^trim angle|^Richardson|wrote" "$out/$name.log" | tail -n 2 | sed 's/^/   /'
-  printf '   (%s s, exit %d)\n' "$seconds" "$rc"
-  steps+=("{\"name\": \"$name\", \"command\": \"$(command_text "$@")\", \"seconds\": $seconds, \"exit\": $rc}")
-  printf '%s\n%s\n%d\n%s\n' "$key" "$seconds" "$rc" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" >"$record.tmp" &&
-    mv "$record.tmp" "$record"
+  if [ "$jobs_max" = 1 ]; then
+    run_step "$name" "$key" "$@"
+  elif [[ "$alone" == *" $name "* ]]; then
+    wait
+    run_step "$name" "$key" "$@"
+  else
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n; done
+    OMP_NUM_THREADS=1 run_step "$name" "$key" "$@" &
+  fi
 }
 
 if [ "$profile" = full ]; then
@@ -130,21 +152,29 @@ else
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
 time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg (no trim angles: those, the \
 sphere, the consistency check and the mesh study are in the full profile)."
-  step mms               "$exe" verify mms --level coarse --json
-  step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
-  step cone15            "$exe" verify cone15 --level coarse --json
-  step cone20            "$exe" verify cone20 --level coarse --json
+  # (longest first, so that the two at a time end together; bench alone, first)
   step bench             "$exe" bench --level coarse --repeats 2 --json
-  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 40:1:40 --impulsive --json --out "$out/robustness"
-  step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
-  step deformation_limit "$exe" verify deformation-limit --level coarse --json
-  step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
-  step frame_invariance  "$exe" verify frame-invariance --json
   step uniqueness        "$exe" verify uniqueness --json
+  step mms               "$exe" verify mms --level coarse --json
+  step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 40:1:40 --impulsive --json --out "$out/robustness"
+  step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
+  step cone20            "$exe" verify cone20 --level coarse --json
+  step cone15            "$exe" verify cone15 --level coarse --json
+  step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
+  step frame_invariance  "$exe" verify frame-invariance --json
+  step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
   step five_cases        "$exe" study cases/study_five_cases_quick.json --out "$out/five_cases" --json
   step initial_angles    "$exe" study cases/study_initial_angles_quick.json --out "$out/initial_angles" --json
+  step deformation_limit "$exe" verify deformation-limit --level coarse --json
 fi
 
+wait  # (the quick profile's last steps)
+# The steps' entries and times in the order they are listed (not the order they ended).
+steps=(); steps_ms=0
+for n in "${names[@]}"; do
+  steps+=("$(cat "$scratch/$n.entry" 2>/dev/null || echo "{\"name\": \"$n\", \"exit\": -1}")")
+  steps_ms=$((steps_ms + $(cat "$scratch/$n.ms" 2>/dev/null || echo 0)))
+done
 for d in "$out"/*/; do
   if [ -f "$d/study.json" ] || [ -f "$d/sweep_summary.json" ]; then "$exe" report "$d" >/dev/null || echo "report of $d failed"; fi
 done
