@@ -34,7 +34,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${F
 add_executable(mesher_tests test_mesher.cpp)
 target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
-gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}" COST 50)
 
 # Bad inputs on the command line, and the table of what each gets (docs/bad_inputs.md).
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
@@ -49,6 +49,10 @@ add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --re
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 
 set_tests_properties(cli bad_inputs bench_smoke PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+# The longest tests first (ctest starts the highest COST first; on a clean clone it has no
+# timings of its own yet): the command-line test alone is about half the suite's wall time.
+set_tests_properties(cli PROPERTIES COST 1000)
+set_tests_properties(bad_inputs verify_resume PROPERTIES COST 100)
 
 # Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
 # (docs/platform.md), run with DISPLAY unset.
@@ -68,4 +72,4 @@ add_test(NAME docs_negative COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
 # reports loaded in headless Chromium, every picture and the video checked; the check must also
 # catch a broken picture. Skipped (exit 77) where Chromium is not installed.
 add_test(NAME report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
-set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${FREETRIM_TEST_ENV}")
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${FREETRIM_TEST_ENV}" COST 100)
