@@ -152,19 +152,20 @@ else
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
 time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg (no trim angles: those, the \
 sphere, the consistency check and the mesh study are in the full profile)."
-  # (longest first, so that the two at a time end together; bench alone, first)
+  # Longest first (uniqueness and frame_invariance: serial LU-SGS solves to 10 orders), so that
+  # the two at a time end together; bench alone, first.
   step bench             "$exe" bench --level coarse --repeats 2 --json
   step uniqueness        "$exe" verify uniqueness --json
+  step frame_invariance  "$exe" verify frame-invariance --json
+  step cone20            "$exe" verify cone20 --level coarse --json
   step mms               "$exe" verify mms --level coarse --json
   step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 40:1:40 --impulsive --json --out "$out/robustness"
-  step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
-  step cone20            "$exe" verify cone20 --level coarse --json
   step cone15            "$exe" verify cone15 --level coarse --json
   step freestream_moving "$exe" verify freestream-moving --level coarse --steps 100 --json
-  step frame_invariance  "$exe" verify frame-invariance --json
-  step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
+  step temporal_order    "$exe" verify temporal-order --level coarse --steps 3 --json
   step five_cases        "$exe" study cases/study_five_cases_quick.json --out "$out/five_cases" --json
   step initial_angles    "$exe" study cases/study_initial_angles_quick.json --out "$out/initial_angles" --json
+  step freestream_fixed  "$exe" verify freestream-fixed --level coarse --steps 100 --json
   step deformation_limit "$exe" verify deformation-limit --level coarse --json
 fi
 
