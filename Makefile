@@ -73,7 +73,7 @@ debug:
 	$(MAKE) configure BUILD=build-debug BUILD_TYPE=Debug SANITIZE=ON
 	cmake --build build-debug -j$(JOBS) --target unit_tests
 	cd build-debug && LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
-	  ctest --output-on-failure -j$(JOBS) -L unit
+	  ctest --output-on-failure -j$(JOBS) -L unit --no-tests=error
 
 # docs/bad_inputs.md: what each bad input gets, from the runs of tests/bad_inputs_test.sh.
 bad-inputs-table: build

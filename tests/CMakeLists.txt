@@ -28,13 +28,14 @@ vtk_module_autoinit(TARGETS unit_tests MODULES ${VTK_IO_LIBRARIES})
 # oversubscribed OpenMP threads spin-wait and slow everything several-fold.
 set(FREETRIM_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 # (label "unit": what `make debug` runs under the sanitizers)
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}" LABELS unit)
+# (ENVIRONMENT last: PROPERTIES is a list, and the environment's list is spliced into it)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 # Tests that mesh with CGAL (seconds each): the mesher's contract on real capsule meshes.
 add_executable(mesher_tests test_mesher.cpp)
 target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
-gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}" COST 50)
+gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
 # Bad inputs on the command line, and the table of what each gets (docs/bad_inputs.md).
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
