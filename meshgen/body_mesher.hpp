@@ -17,6 +17,9 @@ struct MesherOptions {
   double farfield_radius = 5.0;
   Sizing sizing;
   double sliver_bound_deg = 15.0;  // perturbation + exudation target (no time limit: deterministic)
+  // Sweeps of optimal-Delaunay smoothing before them (0: none); a sweep count, not a time limit,
+  // so that the mesh does not depend on the machine's speed.
+  int odt_iterations = 0;
   // Cut the domain at the plane x = this (an outflow boundary, tagged far field). The body must
   // then be the one clipped at the plane (AxisymmetricBody::clipped_at), whose cut circle is a
   // feature.

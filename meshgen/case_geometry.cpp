@@ -59,6 +59,7 @@ MesherOptions mesher_options_from_case(const io::Case& c) {
   o.sizing.surface_tolerance = c.mesh.surface_tolerance;
   o.sizing.scale = c.mesh.size_scale;
   o.sliver_bound_deg = c.mesh.sliver_bound_deg;
+  o.odt_iterations = c.mesh.odt_iterations;
   o.outflow_plane_x = c.mesh.outflow_plane_x;
   o.sizing.refine_centre = c.mesh.refine_centre;
   o.sizing.refine_radius = c.mesh.refine_radius;

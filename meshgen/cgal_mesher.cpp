@@ -208,6 +208,12 @@ mesh::RawMesh mesh_fluid_domain(const geom::AxisymmetricBody& body, const Mesher
   CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude(),
                       params::no_reset_c3t3());
   const auto t1 = clock::now();
+  // ODT (Alliez et al. 2005) moves each free vertex to the volume-weighted mean of its cells'
+  // circumcentres, surface vertices staying on the surface and protected ones fixed: it evens out
+  // the cells that perturbation (which moves one sliver's vertices at a time) leaves below its bound.
+  if (opt.odt_iterations > 0)
+    CGAL::odt_optimize_mesh_3(c3t3, domain, params::time_limit = 0,
+                              params::max_iteration_number = opt.odt_iterations);
   if (opt.sliver_bound_deg > 0) {
     CGAL::perturb_mesh_3(c3t3, domain, params::time_limit = 0,
                          params::sliver_bound = opt.sliver_bound_deg);

@@ -353,6 +353,53 @@ TEST(Limiter, VenkatakrishnanIsSmoothWhereMinmodHasKinks) {
   EXPECT_NEAR(vk.first, vk.second, 1e-4);
 }
 
+TEST(Limiter, LocalEpsilonKeepsNearVacuumFacesPositive) {
+  // A gas at rest whose density and pressure vary cell to cell over four decades below the free
+  // stream's (log-uniform noise: cells at local minima beside neighbours a hundred times denser).
+  // Venkatakrishnan's epsilon from the free stream's scale lets face values pass the neighbours'
+  // bound by more than a near-vacuum cell's whole pressure: faces reconstruct a negative density
+  // or pressure and fall back to first order (the negative control). With the local scale
+  // (FlowConfig::local_limiter_epsilon) none does, at face scope as at cell scope, and where the
+  // gas is as dense as the free stream or more the two scales give residuals of the same size.
+  const mesh::TetMesh m = perturbed_box();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> decades(-4.0, 0.0);
+  flow::FlowConfig base = far_field_everywhere(flow::FluxScheme::VanLeer, 0.0);
+  base.order = 2;
+  base.limiter = flow::Limiter::Venkatakrishnan;
+  auto field = [&](double floor) {
+    std::vector<flow::State> q(size_t(m.n_cells()));
+    for (auto& s : q) {
+      flow::Primitive w = base.free_stream.primitive();
+      w.u = mesh::Vec3::Zero();  // at rest: no internal-energy fade
+      w.rho *= floor * std::pow(10.0, decades(rng));
+      w.p *= floor * std::pow(10.0, decades(rng));
+      s = base.gas.conserved(w);
+    }
+    return q;
+  };
+  const auto thin = field(1.0), dense = field(1e4);  // dense: 1 to 1e4 times the free stream's
+  for (bool cell_scope : {false, true}) {
+    flow::FlowConfig inf = base, local = base;
+    inf.cell_limiter = local.cell_limiter = cell_scope;
+    local.local_limiter_epsilon = true;
+    flow::Residual r_inf(m, inf), r_local(m, local);
+    std::vector<flow::State> a(thin.size()), b(thin.size());
+    r_inf.evaluate(thin, {}, a);
+    r_local.evaluate(thin, {}, b);
+    std::cout << (cell_scope ? "cell" : "face") << " scope: faces at first order " << r_inf.fallback_faces()
+              << " (free-stream scale), " << r_local.fallback_faces() << " (local)";
+    EXPECT_GT(r_inf.fallback_faces(), 0) << "cell scope " << cell_scope;
+    EXPECT_EQ(r_local.fallback_faces(), 0) << "cell scope " << cell_scope;
+    r_inf.evaluate(dense, {}, a);
+    r_local.evaluate(dense, {}, b);
+    double norm = 0;
+    for (const auto& s : a) norm = std::max(norm, std::abs(s[0]));
+    std::cout << "; dense gas: residuals differ by " << largest_difference(a, b) / norm << " of the largest\n";
+    EXPECT_LT(largest_difference(a, b), 0.1 * norm) << "cell scope " << cell_scope;
+  }
+}
+
 TEST(TotalEnthalpy, IsTheFreeStreamsInAUniformStreamAndFindsTheCellThatIsNot) {
   const mesh::TetMesh m = perturbed_box();
   const flow::FreeStream fs = far_field_everywhere(flow::FluxScheme::VanLeer, 15.0).free_stream;

@@ -35,6 +35,7 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
     const double k3 = config_.limiter_k * config_.limiter_k * config_.limiter_k;
     const double rho = q_inf_[0], u = config_.free_stream.speed(), p = config_.free_stream.pressure();
     eps_scale2_ = {k3 * rho * rho, k3 * u * u, k3 * u * u, k3 * u * u, k3 * p * p};
+    scale_ = {rho, u, u, u, p};
   }
   // Nodes on exact-solution boundaries take the exact value (consistent with the condition).
   std::vector<char> exact(size_t(mesh.n_nodes()), 0);
@@ -120,9 +121,14 @@ double Residual::increment(mesh::Index c, int k, int v) const {
           node_w_[t[k]][v]) / 4.0;  // eq. (9)
 }
 
-double Residual::limited_increment(double delta, double bound, int v, mesh::Index c) const {
-  return config_.limiter == Limiter::Minmod ? minmod(delta, bound)
-                                            : venkatakrishnan(delta, bound, eps_scale2_[v] * mesh_.volume[c]);
+double Residual::limited_increment(double delta, double bound, int v, mesh::Index c, double local_min) const {
+  if (config_.limiter == Limiter::Minmod) return minmod(delta, bound);
+  double eps2 = eps_scale2_[v] * mesh_.volume[c];
+  if (config_.local_limiter_epsilon && (v == 0 || v == 4)) {
+    const double s = scale_[v], local = s * local_min / (s + local_min);  // s_inf m / (s_inf + m)
+    eps2 *= local * local / (s * s);
+  }
+  return venkatakrishnan(delta, bound, eps2);
 }
 
 void Residual::limit_cells() {
@@ -145,13 +151,13 @@ void Residual::limit_cells() {
         if (vector && v >= 1 && v <= 3) continue;
         const double delta = increment(c, k, v);
         if (delta == 0.0) continue;
-        phi[v] = std::min(phi[v], limited_increment(delta, (delta > 0.0 ? hi[v] : lo[v]) - wc[v], v, c) / delta);
+        phi[v] = std::min(phi[v], limited_increment(delta, (delta > 0.0 ? hi[v] : lo[v]) - wc[v], v, c, lo[v]) / delta);
       }
       if (!vector) continue;
       // The velocity as one vector: its increment's length against the ball round u_c that holds
       // the neighbours' velocities, one factor for the three components (rotation-invariant).
       const double length = increment_velocity(c, k).norm();
-      if (length > 0.0) phi[1] = std::min(phi[1], limited_increment(length, radius, 1, c) / length);
+      if (length > 0.0) phi[1] = std::min(phi[1], limited_increment(length, radius, 1, c, 0.0) / length);
     }
     if (vector) phi[2] = phi[3] = phi[1];
     cell_phi_[c] = phi;
@@ -177,7 +183,7 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   if (face_vector) {
     const Vec3 d = increment_velocity(c, k);
     const double length = d.norm();
-    if (length > 0.0) velocity_phi = limited_increment(length, velocity_difference(w_other, wc).dot(d) / length, 1, c) / length;
+    if (length > 0.0) velocity_phi = limited_increment(length, velocity_difference(w_other, wc).dot(d) / length, 1, c, 0.0) / length;
   }
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
@@ -189,7 +195,8 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
     } else {
       const double limited = config_.cell_limiter                    ? cell_phi_[c][v] * delta
                              : face_vector && v >= 1 && v <= 3       ? velocity_phi * delta
-                                                                     : limited_increment(delta, w_other[v] - wc[v], v, c);  // eqs. (10)-(12)
+                                                                     : limited_increment(delta, w_other[v] - wc[v], v, c,
+                                                                                         std::min(wc[v], w_other[v]));  // eqs. (10)-(12)
       out[v] = wc[v] + fade * limited;
       if (freeze_state_ == Freeze::Recording)
         phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;

@@ -56,6 +56,16 @@ struct FlowConfig {
   int order = 1;         // 1: cell values on faces; 2: reconstruction of eqs. (8)-(9)
   Limiter limiter = Limiter::Minmod;  // eqs. (10)-(12), or Venkatakrishnan's (reconstruction.hpp)
   double limiter_k = 5.0;             // Venkatakrishnan's K: eps^2 = (K h)^3 s^2
+  // Venkatakrishnan's scale s for the density and pressure: false, the free stream's s_inf;
+  // true, s_inf m / (s_inf + m), m the smallest value of the cell and the neighbours it is bounded
+  // by (about s_inf / 2 to s_inf where m >= s_inf, m where m << s_inf). eps lets a face value
+  // pass the neighbours' bound by up to 0.35 eps (at a local minimum); with the free stream's
+  // scale that is more than the whole pressure of a near-vacuum cell behind a capsule's shoulder,
+  // whose faces then reconstruct a negative pressure and fall back to first order (face_states).
+  // That switch, on and off from one iteration to the next, held steady runs on a shoulder-
+  // resolved mesh in an exactly periodic cycle at 4 orders, with the limiter live or frozen and
+  // under Newton as under LU-SGS; with the local scale no face falls back and they reach 10.
+  bool local_limiter_epsilon = false;
   // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
   // kDensityFadeSpan times that, linearly between; 0 switches it off.
   double density_fade = 0.0;
@@ -170,13 +180,16 @@ class Residual {
     w[1] = u.x(), w[2] = u.y(), w[3] = u.z();
   }
   std::array<double, 5> eps_scale2_{};  // Venkatakrishnan: K^3 s_v^2 (times the volume: eps^2)
+  std::array<double, 5> scale_{};       // the free stream's s_v (FlowConfig::local_limiter_epsilon)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor
   // The unlimited increment of eq. (9) of cell c on its local face k.
   double increment(mesh::Index c, int k, int v) const;
   Vec3 increment_velocity(mesh::Index c, int k) const;  // (increment of u, v, w)
   // eqs. (10)-(12) (minmod) or Venkatakrishnan's form, for variable v of cell c.
-  double limited_increment(double delta, double bound, int v, mesh::Index c) const;
+  // local_min: the smallest value of variable v among the cell and the neighbours that bound
+  // it (FlowConfig::local_limiter_epsilon; unused for the velocity).
+  double limited_increment(double delta, double bound, int v, mesh::Index c, double local_min) const;
   static Vec3 velocity_difference(const PrimitiveArray& w, const PrimitiveArray& minus) {
     return {w[1] - minus[1], w[2] - minus[2], w[3] - minus[3]};
   }

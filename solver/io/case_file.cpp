@@ -172,6 +172,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.mesh.farfield_facet_size = m["farfield_facet_size"];
   c.mesh.surface_tolerance = m["surface_tolerance"];
   c.mesh.sliver_bound_deg = m["sliver_bound_deg"];
+  c.mesh.odt_iterations = m["odt_iterations"];
   const J& f = r["flow"];
   c.flow.mach = f["mach"];
   c.flow.gamma = f["gamma"];
@@ -181,6 +182,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.order = f["order"];
   c.flow.limiter = f["limiter"];
   c.flow.limiter_k = f["limiter_k"];
+  c.flow.limiter_epsilon = f["limiter_epsilon"];
   c.flow.density_fade = f["density_fade"];
   c.flow.limiter_scope = f["limiter_scope"];
   c.flow.velocity_limiting = f["velocity_limiting"];

@@ -31,6 +31,7 @@ struct Case {
     std::string file;   // empty: generate
     double farfield_radius, wall_size, growth, max_size, farfield_facet_size, surface_tolerance;
     double sliver_bound_deg;
+    int odt_iterations;  // 0: no ODT smoothing
     std::optional<double> outflow_plane_x;  // domain cut at x = this (outflow), if set
     Eigen::Vector3d refine_centre;
     double refine_radius, refine_size;
@@ -42,6 +43,7 @@ struct Case {
     double mach, gamma, alpha_deg;
     std::string reference_velocity, flux, limiter, limiter_scope, velocity_limiting;
     double limiter_k;
+    std::string limiter_epsilon;
     double density_fade;
     int order;
     double cfl;

@@ -138,6 +138,10 @@ std::vector<SchemaKey> build() {
                    "boundary through the body, e.g. for a cone without its base and wake; null: none"),
       num("mesh.sliver_bound_deg", 15.0, 0, 30,
           "Perturbation and exudation aim for no dihedral angle below this [deg]"),
+      integer("mesh.odt_iterations", 0, 0, 1000,
+              "Sweeps of CGAL's optimal-Delaunay smoothing (odt_optimize_mesh_3) after refinement, "
+              "before perturbation and exudation: it moves the vertices towards well-shaped cells "
+              "where those two cannot reach (a sliver beside a curved wall); 0: none"),
 
       num("flow.mach", 4.0, 0, 30, "Free-stream Mach number", kExclusive),
       num("flow.gamma", 1.4, 1, 3, "Ratio of specific heats", kExclusive),
@@ -153,6 +157,11 @@ std::vector<SchemaKey> build() {
              "fixed angle then settles; minmod's switching keeps it oscillating)"),
       num("flow.limiter_k", 5.0, 0, 1e3,
           "Venkatakrishnan's K: differences below about (K h)^1.5 times the free-stream value are not limited"),
+      choice("flow.limiter_epsilon", "freestream", {"freestream", "local"},
+             "Venkatakrishnan's eps^2 = (K h)^3 s^2: s the free stream's density, speed and pressure, "
+             "or for the density and pressure s_inf m / (s_inf + m), m the smallest value of the cell "
+             "and its neighbours ('local': the limiter then keeps the reconstructed density and "
+             "pressure positive near a vacuum, where the first-order fallback would switch)"),
       choice("flow.limiter_scope", "face", {"face", "cell"},
              "Where the limiter bounds the increments: each face against its neighbour (the note's "
              "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "

@@ -22,6 +22,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.order = c.flow.order;
   cfg.limiter = flow::limiter_from_name(c.flow.limiter);
   cfg.limiter_k = c.flow.limiter_k;
+  cfg.local_limiter_epsilon = c.flow.limiter_epsilon == "local";
   cfg.density_fade = c.flow.density_fade;
   cfg.cell_limiter = c.flow.limiter_scope == "cell";
   cfg.vector_limiter = c.flow.velocity_limiting == "vector";
