@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <numeric>
 
@@ -159,4 +160,27 @@ TEST(Mesher, ShoulderZoneSpansTheArcWithTheEdgesAskedFor) {
   EXPECT_LE(along, 1.6 * 24 / 2.0);
   const double without = *meshgen::shoulder_edges_along(meshed("coarse").mesh, capsule_case("coarse"));
   EXPECT_LT(without, 5.0);
+}
+
+// ODT smoothing (mesh.odt_iterations) runs a fixed number of sweeps with no time limit, so the
+// mesh stays the same bits from run to run; it moves the vertices (the mesh differs from the
+// unsmoothed one, the negative control) and leaves valid, body-fitted cells. Whether it lifts the
+// worst cell depends on the level (docs/findings: 15.0 deg on the resolved study's levels, not at
+// this scale), which the mesh study's verdict checks.
+TEST(Mesher, OdtSmoothingIsDeterministicAndMovesTheVertices) {
+  auto smoothed = [](int sweeps) {
+    return meshgen::generate_mesh(io::parse_case(
+        R"({"mesh": {"level": "custom", "size_scale": 3.0, "odt_iterations": )" + std::to_string(sweeps) +
+            R"(}, "flow": {"reference_velocity": "freestream"}})",
+        "odt.json"));
+  };
+  const mesh::RawMesh a = smoothed(5), b = smoothed(5), none = smoothed(0);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.tets, b.tets);
+  EXPECT_NE(a.nodes, none.nodes);
+  const mesh::TetMesh m = mesh::TetMesh::build(a, "odt");
+  const mesh::QualitySummary q = mesh::mesh_quality(m);
+  EXPECT_GT(q.min_volume, 0.0);
+  EXPECT_GE(q.min_dihedral_deg, 5.0);
+  std::cout << m.n_cells() << " cells, min dihedral " << q.min_dihedral_deg << " deg after 5 sweeps\n";
 }
