@@ -23,7 +23,8 @@
 // in the original), and
 //   W_L = W_i + phi Delta,  phi = (D+^2 + 2 D+ D- + eps^2) / (D+^2 + 2 D-^2 + D+ D- + eps^2),
 //   eps^2 = (K h)^3 s^2 with h^3 the cell's volume and s the variable's free-stream scale
-// (rho_inf, |u_inf| for the velocity components, p_inf). phi is a smooth function of the
+// (rho_inf, |u_inf| for the velocity components, p_inf; FlowConfig::local_limiter_epsilon scales
+// the density's and pressure's down to the local values in a near vacuum). phi is a smooth function of the
 // differences: 1 where D+ = 2 D- (a linear field on a regular mesh), 3/4 where D+ = D-, and
 // towards 1 where the differences are small against eps (smooth extrema are not clipped). The
 // minmod switch is not differentiable; its kinks make the steady iterations wander and the

@@ -62,9 +62,9 @@ struct FlowConfig {
   // pass the neighbours' bound by up to 0.35 eps (at a local minimum); with the free stream's
   // scale that is more than the whole pressure of a near-vacuum cell behind a capsule's shoulder,
   // whose faces then reconstruct a negative pressure and fall back to first order (face_states).
-  // That switch, on and off from one iteration to the next, held steady runs on a shoulder-
-  // resolved mesh in an exactly periodic cycle at 4 orders, with the limiter live or frozen and
-  // under Newton as under LU-SGS; with the local scale no face falls back and they reach 10.
+  // That switch, on and off from one iteration to the next, holds steady runs in a cycle
+  // whether the limiter is live or frozen, under Newton as under LU-SGS; with the local scale no
+  // face falls back (docs/findings/2026-12-21-positivity-fallback-cycles-steady-runs.md).
   bool local_limiter_epsilon = false;
   // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
   // kDensityFadeSpan times that, linearly between; 0 switches it off.
