@@ -164,7 +164,7 @@ TEST(Mesher, ShoulderZoneSpansTheArcWithTheEdgesAskedFor) {
 
 // ODT smoothing (mesh.odt_iterations) runs a fixed number of sweeps with no time limit, so the
 // mesh stays the same bits from run to run; it moves the vertices (the mesh differs from the
-// unsmoothed one, the negative control) and leaves valid, body-fitted cells. Whether it lifts the
+// unsmoothed one, the negative control) and leaves valid cells. Whether it lifts the
 // worst cell depends on the level (docs/findings: 15.0 deg on the resolved study's levels, not at
 // this scale), which the mesh study's verdict checks.
 TEST(Mesher, OdtSmoothingIsDeterministicAndMovesTheVertices) {
