@@ -448,6 +448,8 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                        {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
                        {"vacuum_cells_total", r.total_vacuum_cells},
                        {"last_fallback_iteration", r.last_fallback_iteration},
+                       {"first_order_cells_at_end", r.first_order_cells_at_end},
+                       {"held_cell_releases", r.held_releases},
                        {"seconds", r.seconds}};
         std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down "
                   << r.residual_drop_orders << " orders), " << r.seconds << " s: CA " << r.loads.ca

@@ -89,6 +89,14 @@ TEST(CaseFile, OutOfRangeIsNamed) {
   EXPECT_NE(c.find("did you mean \"van_leer\""), std::string::npos) << c;
 }
 
+TEST(CaseFile, SmoothLimiterSwitchesNeedTheCellScopeVenkatakrishnan) {
+  const std::string e = error_of(R"({"flow": {"limiter_switches": "smooth", "reference_velocity": "freestream"}})");
+  EXPECT_NE(e.find("\"flow.limiter_switches\""), std::string::npos) << e;
+  EXPECT_NE(e.find("\"minmod\" and \"face\""), std::string::npos) << e;
+  EXPECT_EQ(error_of(R"({"flow": {"limiter_switches": "smooth", "limiter": "venkatakrishnan",
+                               "limiter_scope": "cell", "reference_velocity": "freestream"}})"), "");
+}
+
 TEST(CaseFile, MissingRequiredKeyAndBadJsonAreErrors) {
   const std::string e = error_of("{}");
   EXPECT_NE(e.find("\"flow.reference_velocity\""), std::string::npos) << e;

@@ -2,6 +2,7 @@
 // stream at any angle stays uniform to round-off (the wall replaced by far-field conditions).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -398,6 +399,118 @@ TEST(Limiter, LocalEpsilonKeepsNearVacuumFacesPositive) {
     std::cout << "; dense gas: residuals differ by " << largest_difference(a, b) / norm << " of the largest\n";
     EXPECT_LT(largest_difference(a, b), 0.1 * norm) << "cell scope " << cell_scope;
   }
+}
+
+TEST(Limiter, SmoothMinimumOfTheFacesKeepsFirstAndSecondOrderWhereTheSharpOneDoes) {
+  // The cell's factor from its faces' (FlowConfig::smooth_limiter): 1 where every face needs 1
+  // (a smooth flow keeps second order), 0 where one face needs 0 (first order at an extremum,
+  // as with the sharp minimum), and otherwise between the smallest and 4^(1/16) times it.
+  const int p = flow::kFaceFactorPower;
+  const double ones[4] = {1, 1, 1, 1}, one_zero[4] = {1, 0.7, 0.0, 0.9};
+  EXPECT_DOUBLE_EQ(flow::smooth_min_nonnegative(ones, 4, p), 1.0);
+  EXPECT_EQ(flow::smooth_min_nonnegative(one_zero, 4, p), 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> factor(1e-3, 1.1);
+  for (int i = 0; i < 1000; ++i) {
+    const double x[4] = {factor(rng), factor(rng), factor(rng), factor(rng)};
+    const double lo = *std::min_element(x, x + 4), m = flow::smooth_min_nonnegative(x, 4, p);
+    EXPECT_GE(m, lo * (1 - 1e-14));
+    EXPECT_LE(m, std::pow(4.0, 1.0 / p) * lo * (1 + 1e-14));
+  }
+}
+
+TEST(Limiter, SmoothSwitchesLeaveNoKinkInTheResidual) {
+  // Along a straight path through state space, q(t) = q0 + t dq, the cell-scope limiter's sharp
+  // switches (which neighbour is the largest, which face needs the smallest factor) put kinks in
+  // R(t): there the second difference (R(t + h) - 2 R(t) + R(t - h)) / h^2 grows like 1 / h,
+  // everywhere else it tends to R''. On a grid of spacing h over the path, its largest value
+  // then grows eightfold from h to h / 8 with the sharp switches (the negative control) and stays
+  // as it was with FlowConfig::smooth_limiter's.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig base = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
+  base.order = 2;
+  base.limiter = flow::Limiter::Venkatakrishnan;
+  base.cell_limiter = true;
+  base.local_limiter_epsilon = true;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-1.0, 1.0);
+  std::vector<flow::State> q0(size_t(m.n_cells())), dq(q0.size());
+  for (size_t c = 0; c < q0.size(); ++c) {
+    flow::Primitive w = base.free_stream.primitive(), d = w;
+    w.rho *= 1.0 + 0.2 * noise(rng);
+    w.p *= 1.0 + 0.2 * noise(rng);
+    w.u *= 1.0 + 0.2 * noise(rng);
+    q0[c] = base.gas.conserved(w);
+    d.rho *= 1.0 + 0.2 * noise(rng);
+    d.p *= 1.0 + 0.2 * noise(rng);
+    d.u *= 1.0 + 0.2 * noise(rng);
+    const flow::State other = base.gas.conserved(d);
+    for (int k = 0; k < 5; ++k) dq[c][k] = other[k] - q0[c][k];
+  }
+  auto largest_second_difference = [&](flow::Residual& res, double h) {
+    std::vector<flow::State> q(q0.size());
+    std::vector<std::vector<flow::State>> r;
+    const int n = int(std::lround(0.1 / h));
+    for (int i = -1; i <= n + 1; ++i) {
+      for (size_t c = 0; c < q.size(); ++c)
+        for (int k = 0; k < 5; ++k) q[c][k] = q0[c][k] + i * h * dq[c][k];
+      r.emplace_back(q.size());
+      res.evaluate(q, {}, r.back());
+    }
+    double worst = 0;
+    for (size_t i = 1; i + 1 < r.size(); ++i)
+      for (size_t c = 0; c < q.size(); ++c)
+        for (int k = 0; k < 5; ++k)
+          worst = std::max(worst, std::abs(r[i + 1][c][k] - 2 * r[i][c][k] + r[i - 1][c][k]) / (h * h));
+    return worst;
+  };
+  for (bool vector : {false, true}) {
+    double growth[2];
+    for (bool smooth : {false, true}) {
+      flow::FlowConfig cfg = base;
+      cfg.vector_limiter = vector;
+      cfg.smooth_limiter = smooth;
+      flow::Residual res(m, cfg);
+      const double coarse = largest_second_difference(res, 0.01), fine = largest_second_difference(res, 0.00125);
+      growth[smooth] = fine / coarse;
+      std::cout << (vector ? "vector" : "components") << (smooth ? ", smooth" : ", sharp")
+                << " switches: largest second difference " << coarse << " (h 0.01), " << fine
+                << " (h 0.00125), growth " << growth[smooth] << "\n";
+    }
+    EXPECT_GT(growth[0], 4.0) << "the sharp switches' kinks (negative control), vector " << vector;
+    EXPECT_LT(growth[1], 1.5) << "the smooth switches, vector " << vector;
+  }
+}
+
+TEST(Residual, ReleasedHeldCellsLeaveNoTraceInTheOperator) {
+  // Cells held at first order change the operator (their faces take cell values); released, the
+  // residual is bit for bit a fresh one's, whatever was held before.
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
+  cfg.order = 2;
+  cfg.limiter = flow::Limiter::Venkatakrishnan;
+  cfg.cell_limiter = true;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-0.1, 0.1);
+  std::vector<flow::State> q(size_t(m.n_cells()));
+  for (auto& s : q) {
+    flow::Primitive w = cfg.free_stream.primitive();
+    w.rho *= 1.0 + noise(rng);
+    w.p *= 1.0 + noise(rng);
+    s = cfg.gas.conserved(w);
+  }
+  flow::Residual fresh(m, cfg), held(m, cfg);
+  std::vector<flow::State> r_fresh(q.size()), r_held(q.size());
+  fresh.evaluate(q, {}, r_fresh);
+  held.set_fallback_cells({0, 5, 17, m.n_cells() - 1}, q);
+  held.end_fallback_step();
+  EXPECT_EQ(held.first_order_cells(), 4);
+  held.evaluate(q, {}, r_held);
+  EXPECT_GT(largest_difference(r_fresh, r_held), 1e-6) << "held cells change the operator";
+  EXPECT_EQ(held.release_held_cells(), 4);
+  EXPECT_EQ(held.first_order_cells(), 0);
+  held.evaluate(q, {}, r_held);
+  EXPECT_EQ(largest_difference(r_fresh, r_held), 0.0);
 }
 
 TEST(TotalEnthalpy, IsTheFreeStreamsInAUniformStreamAndFindsTheCellThatIsNot) {

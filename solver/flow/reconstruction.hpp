@@ -45,6 +45,8 @@
 // projections do not change under a rotation, so neither does the scheme.
 // Primitive variables are reconstructed, and a face whose reconstructed density or pressure is
 // not positive falls back to first order (counted).
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -73,6 +75,66 @@ inline double venkatakrishnan(double delta, double diff, double eps2) {
   if (delta == 0.0) return 0.0;
   const double dp = diff * delta > 0.0 ? diff : 0.0, dm = delta;
   return (dp * dp + 2.0 * dp * dm + eps2) / (dp * dp + 2.0 * dm * dm + dp * dm + eps2) * dm;
+}
+
+// Differentiable stand-ins for the cell-scope limiter's switches (FlowConfig::smooth_limiter).
+// The sharp limiter's minima and maxima switch from one neighbour or face to another as the state
+// changes; each switch is a kink in the residual, and near a steady state the iterations then
+// wander between the pieces instead of converging (a live limiter on a shoulder-resolved capsule
+// holds LU-SGS at about 5 orders). With w > 0 these are smooth everywhere:
+//   smooth_max(a, b) = (a + b + sqrt((a - b)^2 + w^2)) / 2, in [max(a, b), max(a, b) + w / 2],
+//   smooth_min(a, b) = (a + b - sqrt((a - b)^2 + w^2)) / 2, in [min(a, b) - w / 2, min(a, b)]
+// (a neighbours' range widened by at most w / 2 per neighbour, as Venkatakrishnan's eps already
+// lets a face pass it).
+inline double smooth_max(double a, double b, double w) {
+  return 0.5 * (a + b + std::sqrt((a - b) * (a - b) + w * w));
+}
+inline double smooth_min(double a, double b, double w) {
+  return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + w * w));
+}
+// Venkatakrishnan's factor phi (above) for an increment delta bounded by up > 0 (delta > 0) or
+// down > 0 (delta < 0), the neighbours' range above and below the cell's value, with no kink at
+// delta = 0: as a function of |delta|, phi = 1 + B |delta| / (B^2 + eps^2) + ..., a cusp where the
+// increment changes sign (and the bound with it). Here |delta| is sqrt(delta^2 + t^2) - t and the
+// bound blends from down to up as delta passes through a band of width t = eps / 10, where phi
+// is 1 to within a few t / B; outside it phi is Venkatakrishnan's.
+inline double venkatakrishnan_factor_smooth(double delta, double up, double down, double eps2) {
+  const double t2 = 0.01 * eps2, root = std::sqrt(delta * delta + t2);
+  if (root == 0.0) return 1.0;
+  const double d = root - std::sqrt(t2), w = 0.5 * (1.0 + delta / root), b = w * up + (1.0 - w) * down;
+  return (b * b + 2.0 * b * d + eps2) / (b * b + 2.0 * d * d + b * d + eps2);
+}
+// The smallest of n values x_i >= 0, smoothly and relative to its size: the power mean
+// (sum x_i^-p / n)^(-1/p), a smooth function of positive x_i that equals x where all x_i = x (a
+// factor of 1 on every face stays 1), is 0 where any x_i is (a face that needs first order gets
+// it, as with the sharp minimum), and lies in [min, n^(1/p) min]. An additive smoothing such as
+// (a + b + w - sqrt((a - b)^2 + w^2)) / 2 instead leaves about w of the increment where a face
+// needs none: such cells beside the coarse capsule's shoulder then flip between two states from
+// one iteration to the next and hold the residual at 4 orders.
+// p a power of 2 (the powers by squaring).
+inline double smooth_min_nonnegative(const double* x, int n, int p) {
+  double lo = x[0];
+  for (int i = 1; i < n; ++i) lo = std::min(lo, x[i]);
+  if (!(lo > 0.0)) return 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double r = lo / x[i];  // (x_i / lo)^-p, in (0, 1]
+    for (int k = p; k > 1; k >>= 1) r *= r;
+    sum += r;
+  }
+  return lo * std::pow(sum / n, -1.0 / p);
+}
+// The power of smooth_min_nonnegative for the cell's factor, the smallest of its four faces':
+// at most 4^(1/16) = 1.09 times the sharp minimum.
+inline constexpr int kFaceFactorPower = 16;
+// ... and for the local eps scale, which needs the size of the smallest value, not its exact
+// value: within 5^(1/8) = 1.22 of it for a cell and its four neighbours.
+inline constexpr int kLocalScalePower = 8;
+// The ramp of a fade (flow/residual.hpp) through [0, 1]: smooth, t^2 (3 - 2 t), whose slope
+// vanishes at both ends, or linear.
+inline double fade_ramp(double t, bool smooth) {
+  t = std::clamp(t, 0.0, 1.0);
+  return smooth ? t * t * (3.0 - 2.0 * t) : t;
 }
 
 enum class Limiter { None, Minmod, Venkatakrishnan };

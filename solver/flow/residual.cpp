@@ -72,6 +72,14 @@ void Residual::end_fallback_step() {
   fallback_now_.clear();
 }
 
+long Residual::release_held_cells() {
+  long released = 0;
+  for (char& kind : first_order_cell_)
+    if (kind == kHeld) kind = kSecondOrder, ++released;
+  first_order_count_ -= released;
+  return released;
+}
+
 void Residual::set_body_rotation(const Eigen::Matrix3d& r) {
   body_rotation_ = r;
   body_turned_ = config_.body_axes_limiter && !r.isIdentity(0.0);
@@ -92,10 +100,12 @@ void Residual::prepare(const std::vector<State>& q) {
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     cell_w_[c] = to_primitive(config_.gas, q[c]);
     const double e = internal_energy_fraction(config_.gas, cell_w_[c]) / eps_inf_;
-    double fade = e >= kFadeFull ? 1.0 : e <= kFadeZero ? 0.0 : (e - kFadeZero) / (kFadeFull - kFadeZero);
+    const bool smooth = config_.smooth_limiter;
+    double fade = fade_ramp((e - kFadeZero) / (kFadeFull - kFadeZero), smooth);
     if (config_.density_fade > 0.0) {
       const double rho = cell_w_[c][0] / rho_inf_, lo = config_.density_fade, hi = kDensityFadeSpan * lo;
-      fade = std::min(fade, rho >= hi ? 1.0 : rho <= lo ? 0.0 : (rho - lo) / (hi - lo));
+      const double density = fade_ramp((rho - lo) / (hi - lo), smooth);
+      fade = smooth ? fade * density : std::min(fade, density);  // a product has no kink
     }
     fade_[c] = fade;
   }
@@ -108,7 +118,8 @@ void Residual::prepare(const std::vector<State>& q) {
 #pragma omp parallel for schedule(static)
     for (mesh::Index n = 0; n < mesh_.n_nodes(); ++n) turn_velocity(to_body, node_w_[n]);
   }
-  if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) limit_cells();
+  if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen)
+    config_.smooth_limiter ? limit_cells_smooth() : limit_cells();
 }
 
 Vec3 Residual::increment_velocity(mesh::Index c, int k) const {
@@ -121,14 +132,18 @@ double Residual::increment(mesh::Index c, int k, int v) const {
           node_w_[t[k]][v]) / 4.0;  // eq. (9)
 }
 
-double Residual::limited_increment(double delta, double bound, int v, mesh::Index c, double local_min) const {
-  if (config_.limiter == Limiter::Minmod) return minmod(delta, bound);
+double Residual::epsilon2(int v, mesh::Index c, double local_min) const {
   double eps2 = eps_scale2_[v] * mesh_.volume[c];
   if (config_.local_limiter_epsilon && (v == 0 || v == 4)) {
     const double s = scale_[v], local = s * local_min / (s + local_min);  // s_inf m / (s_inf + m)
     eps2 *= local * local / (s * s);
   }
-  return venkatakrishnan(delta, bound, eps2);
+  return eps2;
+}
+
+double Residual::limited_increment(double delta, double bound, int v, mesh::Index c, double local_min) const {
+  if (config_.limiter == Limiter::Minmod) return minmod(delta, bound);
+  return venkatakrishnan(delta, bound, epsilon2(v, c, local_min));
 }
 
 void Residual::limit_cells() {
@@ -158,6 +173,63 @@ void Residual::limit_cells() {
       // the neighbours' velocities, one factor for the three components (rotation-invariant).
       const double length = increment_velocity(c, k).norm();
       if (length > 0.0) phi[1] = std::min(phi[1], limited_increment(length, radius, 1, c, 0.0) / length);
+    }
+    if (vector) phi[2] = phi[3] = phi[1];
+    cell_phi_[c] = phi;
+  }
+}
+
+void Residual::limit_cells_smooth() {
+  const bool vector = config_.vector_limiter;
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+    const PrimitiveArray& wc = cell_w_[c];
+    std::array<PrimitiveArray, 4> nb;
+    for (int k = 0; k < 4; ++k) {
+      const mesh::Index f = mesh_.cell_faces[c][k];
+      const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
+      nb[k] = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
+    }
+    // The neighbours' range, widened smoothly by the variable's own eps (its width).
+    PrimitiveArray lo = wc, hi = wc, eps2{};
+    for (int v = 0; v < 5; ++v) {
+      if (vector && v >= 1 && v <= 3) continue;
+      double local_min = 0.0;
+      if (config_.local_limiter_epsilon && (v == 0 || v == 4)) {
+        const double x[5] = {wc[v], nb[0][v], nb[1][v], nb[2][v], nb[3][v]};
+        local_min = smooth_min_nonnegative(x, 5, kLocalScalePower);
+      }
+      eps2[v] = epsilon2(v, c, local_min);
+      const double width = std::sqrt(eps2[v]);
+      for (int k = 0; k < 4; ++k) hi[v] = smooth_max(hi[v], nb[k][v], width), lo[v] = smooth_min(lo[v], nb[k][v], width);
+    }
+    // The velocity ball's radius: a smooth maximum of the neighbours' smoothed distances
+    // sqrt(|u_j - u_c|^2 + w^2), w the velocity's eps.
+    double radius = 0.0;
+    if (vector) {
+      eps2[1] = epsilon2(1, c, 0.0);
+      const double width = std::sqrt(eps2[1]);
+      for (int k = 0; k < 4; ++k) {
+        const double d = std::sqrt(velocity_difference(nb[k], wc).squaredNorm() + eps2[1]);
+        radius = k == 0 ? d : smooth_max(radius, d, width);
+      }
+    }
+    std::array<PrimitiveArray, 4> face_phi;
+    for (auto& p : face_phi) p.fill(1.0);
+    for (int k = 0; k < 4; ++k) {
+      for (int v = 0; v < 5; ++v) {
+        if (vector && v >= 1 && v <= 3) continue;
+        const double delta = increment(c, k, v);
+        face_phi[k][v] = venkatakrishnan_factor_smooth(delta, hi[v] - wc[v], wc[v] - lo[v], eps2[v]);
+      }
+      if (!vector) continue;
+      const double length = increment_velocity(c, k).norm();
+      face_phi[k][1] = length > 0.0 ? venkatakrishnan(length, radius, eps2[1]) / length : 1.0;
+    }
+    PrimitiveArray phi;
+    for (int v = 0; v < 5; ++v) {
+      const double x[4] = {face_phi[0][v], face_phi[1][v], face_phi[2][v], face_phi[3][v]};
+      phi[v] = smooth_min_nonnegative(x, 4, kFaceFactorPower);
     }
     if (vector) phi[2] = phi[3] = phi[1];
     cell_phi_[c] = phi;

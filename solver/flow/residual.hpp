@@ -66,6 +66,15 @@ struct FlowConfig {
   // whether the limiter is live or frozen, under Newton as under LU-SGS; with the local scale no
   // face falls back (docs/findings/2026-12-21-positivity-fallback-cycles-steady-runs.md).
   bool local_limiter_epsilon = false;
+  // The cell-scope Venkatakrishnan limiter with differentiable switches (reconstruction.hpp:
+  // smooth_max and the rest): the neighbours' range from smooth maxima and minima of width eps
+  // (the variable's own), each face's factor without the cusp where its increment changes sign
+  // (venkatakrishnan_factor_smooth), the cell's factor a power mean of its faces' factors,
+  // the velocity ball's radius a smooth maximum of smoothed lengths, the local eps scale from a
+  // power mean, and the fades' ramps smooth and multiplied instead of the smaller taken. The residual
+  // is then a smooth function of the state and a steady iteration converges to machine level
+  // with the limiter live; false: the sharp switches (as before).
+  bool smooth_limiter = false;
   // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
   // kDensityFadeSpan times that, linearly between; 0 switches it off.
   double density_fade = 0.0;
@@ -124,6 +133,9 @@ class Residual {
   // a capsule's lee side, feeds an instability).
   void end_fallback_step();
   long first_order_cells() const { return first_order_count_; }
+  // Every held cell back to second order (a steady run, once its transient is over: the answer
+  // should not depend on which cells the path troubled); returns how many.
+  long release_held_cells();
 
   // Moving mesh: the reconstruction's nodal weights from the mesh's current geometry, and the
   // wall nodes' velocities for the slip wall.
@@ -190,10 +202,13 @@ class Residual {
   // local_min: the smallest value of variable v among the cell and the neighbours that bound
   // it (FlowConfig::local_limiter_epsilon; unused for the velocity).
   double limited_increment(double delta, double bound, int v, mesh::Index c, double local_min) const;
+  // Venkatakrishnan's eps^2 for variable v of cell c (local_min: as in limited_increment).
+  double epsilon2(int v, mesh::Index c, double local_min) const;
   static Vec3 velocity_difference(const PrimitiveArray& w, const PrimitiveArray& minus) {
     return {w[1] - minus[1], w[2] - minus[2], w[3] - minus[3]};
   }
-  void limit_cells();  // cell_phi_ from cell_w_ and node_w_
+  void limit_cells();         // cell_phi_ from cell_w_ and node_w_
+  void limit_cells_smooth();  // the same with FlowConfig::smooth_limiter's switches
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
   enum : char { kSecondOrder = 0, kHeld = 1, kFallback = 2 };

@@ -183,6 +183,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.flow.limiter = f["limiter"];
   c.flow.limiter_k = f["limiter_k"];
   c.flow.limiter_epsilon = f["limiter_epsilon"];
+  c.flow.limiter_switches = f["limiter_switches"];
   c.flow.density_fade = f["density_fade"];
   c.flow.limiter_scope = f["limiter_scope"];
   c.flow.velocity_limiting = f["velocity_limiting"];
@@ -195,6 +196,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];
+  c.steady.release_held_after = st["release_held_after"];
   c.steady.solver = st["solver"];
   c.steady.cfl = st["cfl"];
   c.steady.newton_after_orders = st["newton_after_orders"];
@@ -282,6 +284,13 @@ Case parse_case(const std::string& text, const std::string& source) {
   if (resolved["mesh"]["shoulder_edges"].get<double>() > 0 && resolved["geometry"]["body"] != "capsule")
     fail(source, "mesh.shoulder_edges", "only a capsule has a shoulder (the body is " +
                                             in_quotes(resolved["geometry"]["body"].get<std::string>()) + ")");
+  if (resolved["flow"]["limiter_switches"] == "smooth" &&
+      (resolved["flow"]["limiter"] != "venkatakrishnan" || resolved["flow"]["limiter_scope"] != "cell"))
+    fail(source, "flow.limiter_switches",
+         "\"smooth\" smooths the cell-scope Venkatakrishnan limiter's minima and maxima; it needs "
+         "flow.limiter \"venkatakrishnan\" and flow.limiter_scope \"cell\" (they are " +
+             in_quotes(resolved["flow"]["limiter"].get<std::string>()) + " and " +
+             in_quotes(resolved["flow"]["limiter_scope"].get<std::string>()) + ")");
   // A relative mesh file is relative to the case file's folder.
   if (resolved["mesh"]["file"].is_string() && source != "<string>") {
     const std::filesystem::path file = resolved["mesh"]["file"].get<std::string>();

@@ -44,6 +44,7 @@ struct Case {
     std::string reference_velocity, flux, limiter, limiter_scope, velocity_limiting;
     double limiter_k;
     std::string limiter_epsilon;
+    std::string limiter_switches;
     double density_fade;
     int order;
     double cfl;
@@ -56,6 +57,7 @@ struct Case {
     long history_every;
     long first_order_iterations;
     long freeze_limiter_after;
+    long release_held_after;
     std::string solver;  // "rk4", "lu_sgs" or "newton"
     double cfl;          // 0: flow.cfl for rk4, 10 for lu_sgs
     std::string start_from;  // empty: solve the steady start

@@ -162,6 +162,12 @@ std::vector<SchemaKey> build() {
              "or for the density and pressure s_inf m / (s_inf + m), m the smallest value of the cell "
              "and its neighbours ('local': the limiter then keeps the reconstructed density and "
              "pressure positive near a vacuum, where the first-order fallback would switch)"),
+      choice("flow.limiter_switches", "sharp", {"sharp", "smooth"},
+             "The cell-scope Venkatakrishnan limiter's switches: 'sharp', the neighbours' largest and "
+             "smallest values, the smallest of the faces' factors and the fades' linear ramps; "
+             "'smooth', differentiable versions of each (the steady residual is then a smooth "
+             "function of the state, and Newton or LU-SGS converge to machine level without "
+             "freezing the limiter)"),
       choice("flow.limiter_scope", "face", {"face", "cell"},
              "Where the limiter bounds the increments: each face against its neighbour (the note's "
              "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "
@@ -188,6 +194,10 @@ std::vector<SchemaKey> build() {
               "A second-order steady run starts with this many first-order iterations"),
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
               "Iterations after which a second-order steady run freezes its limiter (0: never)"),
+      integer("steady.release_held_after", 0, 0, 100000000,
+              "Iterations without a new cell held at first order after which a steady run lets its "
+              "held cells back to second order, so that the answer does not depend on the path "
+              "(at most three times; 0: held for good)"),
       choice("steady.solver", "rk4", {"rk4", "lu_sgs", "newton"},
              "Steady iterations: the four-stage scheme with local steps (the note's), matrix-free "
              "LU-SGS with larger local steps (the same converged state; the motion's start in fewer "

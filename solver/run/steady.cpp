@@ -23,6 +23,7 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.limiter = flow::limiter_from_name(c.flow.limiter);
   cfg.limiter_k = c.flow.limiter_k;
   cfg.local_limiter_epsilon = c.flow.limiter_epsilon == "local";
+  cfg.smooth_limiter = c.flow.limiter_switches == "smooth";
   cfg.density_fade = c.flow.density_fade;
   cfg.cell_limiter = c.flow.limiter_scope == "cell";
   cfg.vector_limiter = c.flow.velocity_limiting == "vector";
@@ -56,6 +57,8 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   bool newton_on = false;
   double r_newton_start = 0, r_before = 0;
   long newton_steps = 0;
+  long last_held_it = -1;          // the last iteration that held a cell at first order
+  constexpr int kMostReleases = 3;  // steady.release_held_after's releases
   std::vector<flow::State> q_before;
   std::optional<timestep::LuSgs> lu;
   std::vector<flow::State> r_lu, dq;
@@ -126,6 +129,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
         residual.set_fallback_cells(troubled, q);
         residual.end_fallback_step();
         for (mesh::Index k : troubled) ++lu_fallback_steps[size_t(k)];
+        last_held_it = it;
       }
       fallback_cells = newton_on ? 0 : long(troubled.size());
     } else {
@@ -133,9 +137,20 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
       rk.step(q, dt, it, /*local_steps=*/true);
       r = rms_density_residual(m, rk.first_stage_residual());
       fallback_cells = rk.fallback_cells();
+      if (fallback_cells > 0 && residual.config().order == order) last_held_it = it;
       vacuum_cells = rk.vacuum_cells();
     }
     if (it == 0) r_first = r;
+    // Once no cell has been troubled for a while, the held ones go back to second order: the
+    // answer's operator is then the scheme's on every cell, whatever the path troubled. A cell
+    // that troubles again is held again; after three releases it stays held (and is reported).
+    if (c.steady.release_held_after > 0 && out.held_releases < kMostReleases && residual.first_order_cells() > 0 &&
+        it - last_held_it >= c.steady.release_held_after) {
+      const long released = residual.release_held_cells();
+      ++out.held_releases;
+      std::cout << "  iteration " << it + 1 << ": " << released << " cells held at first order back to second order ("
+                << c.steady.release_held_after << " iterations without a new one)\n";
+    }
     residual.boundary_pressure(q, p_wall);
     out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
     out.iterations = it + 1;
@@ -161,6 +176,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (last_by_cm) { out.stopped_by = "cm_band"; break; }
   }
   if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
+  out.first_order_cells_at_end = residual.first_order_cells();
   residual.set_order(order);  // a run that ended in its first-order start leaves the case's order
   out.fallback_steps = lu_sgs ? lu_fallback_steps : rk.fallback_steps();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
