@@ -83,16 +83,19 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
   }
   // The limiter's variants on the same state, at the most threads: the default (minmod face by
   // face, eqs. 10-12), Venkatakrishnan's face by face, and the note cases' (Venkatakrishnan's one
-  // factor per cell, Residual::limit_cells, with the density fade 0.02).
+  // factor per cell, Residual::limit_cells, with the density fade 0.02), and the same with the
+  // smooth switches and the local eps (Residual::limit_cells_smooth).
   struct Variant {
     const char* name;
     flow::Limiter limiter;
     bool cell;
     double fade;
+    bool smooth;
   };
-  const Variant variants[] = {{"minmod_face", flow::Limiter::Minmod, false, 0.0},
-                              {"venkatakrishnan_face", flow::Limiter::Venkatakrishnan, false, 0.0},
-                              {"venkatakrishnan_cell_fade", flow::Limiter::Venkatakrishnan, true, 0.02}};
+  const Variant variants[] = {{"minmod_face", flow::Limiter::Minmod, false, 0.0, false},
+                              {"venkatakrishnan_face", flow::Limiter::Venkatakrishnan, false, 0.0, false},
+                              {"venkatakrishnan_cell_fade", flow::Limiter::Venkatakrishnan, true, 0.02, false},
+                              {"venkatakrishnan_cell_fade_smooth", flow::Limiter::Venkatakrishnan, true, 0.02, true}};
   std::cout << "  residual by limiter (" << max_threads << " thread(s)):";
   for (const Variant& v : variants) {
     flow::FlowConfig vc = cfg;
@@ -100,6 +103,7 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
     vc.limiter = v.limiter;
     vc.cell_limiter = v.cell;
     vc.density_fade = v.fade;
+    vc.smooth_limiter = vc.local_limiter_epsilon = v.smooth;
     flow::Residual rv(m, vc);
     rv.evaluate(q, {}, r);
     const auto t0 = std::chrono::steady_clock::now();

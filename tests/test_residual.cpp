@@ -32,6 +32,15 @@ flow::FlowConfig far_field_everywhere(flow::FluxScheme scheme, double alpha) {
   return c;
 }
 
+// Second order with Venkatakrishnan's limiter, one factor per cell (the note cases' scope).
+flow::FlowConfig cell_scope_venkatakrishnan(double alpha) {
+  flow::FlowConfig c = far_field_everywhere(flow::FluxScheme::VanLeer, alpha);
+  c.order = 2;
+  c.limiter = flow::Limiter::Venkatakrishnan;
+  c.cell_limiter = true;
+  return c;
+}
+
 // The largest difference of any component between two residuals (or states).
 double largest_difference(const std::vector<flow::State>& x, const std::vector<flow::State>& y) {
   double d = 0;
@@ -427,10 +436,7 @@ TEST(Limiter, SmoothSwitchesLeaveNoKinkInTheResidual) {
   // then grows eightfold from h to h / 8 with the sharp switches (the negative control) and stays
   // as it was with FlowConfig::smooth_limiter's.
   const mesh::TetMesh m = perturbed_box();
-  flow::FlowConfig base = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
-  base.order = 2;
-  base.limiter = flow::Limiter::Venkatakrishnan;
-  base.cell_limiter = true;
+  flow::FlowConfig base = cell_scope_venkatakrishnan(10.0);
   base.local_limiter_epsilon = true;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> noise(-1.0, 1.0);
@@ -486,10 +492,7 @@ TEST(Residual, ReleasedHeldCellsLeaveNoTraceInTheOperator) {
   // Cells held at first order change the operator (their faces take cell values); released, the
   // residual is bit for bit a fresh one's, whatever was held before.
   const mesh::TetMesh m = perturbed_box();
-  flow::FlowConfig cfg = far_field_everywhere(flow::FluxScheme::VanLeer, 10.0);
-  cfg.order = 2;
-  cfg.limiter = flow::Limiter::Venkatakrishnan;
-  cfg.cell_limiter = true;
+  const flow::FlowConfig cfg = cell_scope_venkatakrishnan(10.0);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> noise(-0.1, 0.1);
   std::vector<flow::State> q(size_t(m.n_cells()));
