@@ -81,7 +81,7 @@ inline double venkatakrishnan(double delta, double diff, double eps2) {
 // The sharp limiter's minima and maxima switch from one neighbour or face to another as the state
 // changes; each switch is a kink in the residual, and near a steady state the iterations then
 // wander between the pieces instead of converging (a live limiter on a shoulder-resolved capsule
-// holds LU-SGS at about 5 orders). With w > 0 these are smooth everywhere:
+// holds LU-SGS far above machine level). With w > 0 these are smooth everywhere:
 //   smooth_max(a, b) = (a + b + sqrt((a - b)^2 + w^2)) / 2, in [max(a, b), max(a, b) + w / 2],
 //   smooth_min(a, b) = (a + b - sqrt((a - b)^2 + w^2)) / 2, in [min(a, b) - w / 2, min(a, b)]
 // (a neighbours' range widened by at most w / 2 per neighbour, as Venkatakrishnan's eps already
@@ -110,7 +110,7 @@ inline double venkatakrishnan_factor_smooth(double delta, double up, double down
 // it, as with the sharp minimum), and lies in [min, n^(1/p) min]. An additive smoothing such as
 // (a + b + w - sqrt((a - b)^2 + w^2)) / 2 instead leaves about w of the increment where a face
 // needs none: such cells beside the coarse capsule's shoulder then flip between two states from
-// one iteration to the next and hold the residual at 4 orders.
+// one iteration to the next, and the residual stops falling.
 // p a power of 2 (the powers by squaring).
 inline double smooth_min_nonnegative(const double* x, int n, int p) {
   double lo = x[0];

@@ -72,8 +72,9 @@ struct FlowConfig {
   // (venkatakrishnan_factor_smooth), the cell's factor a power mean of its faces' factors,
   // the velocity ball's radius a smooth maximum of smoothed lengths, the local eps scale from a
   // power mean, and the fades' ramps smooth and multiplied instead of the smaller taken. The residual
-  // is then a smooth function of the state and a steady iteration converges to machine level
-  // with the limiter live; false: the sharp switches (as before).
+  // is then a smooth function of the state: no switch holds a steady iteration short of machine
+  // level with the limiter live, though other causes still can
+  // (docs/findings/2026-12-21-smooth-limiter-switches.md); false: the sharp switches.
   bool smooth_limiter = false;
   // The density fade (see kFadeFull): increments scaled by 0 below density_fade rho_inf, 1 above
   // kDensityFadeSpan times that, linearly between; 0 switches it off.

@@ -166,8 +166,8 @@ std::vector<SchemaKey> build() {
              "The cell-scope Venkatakrishnan limiter's switches: 'sharp', the neighbours' largest and "
              "smallest values, the smallest of the faces' factors and the fades' linear ramps; "
              "'smooth', differentiable versions of each (the steady residual is then a smooth "
-             "function of the state, and Newton or LU-SGS converge to machine level without "
-             "freezing the limiter)"),
+             "function of the state, and no switch holds a steady run short of machine level "
+             "with the limiter live)"),
       choice("flow.limiter_scope", "face", {"face", "cell"},
              "Where the limiter bounds the increments: each face against its neighbour (the note's "
              "eqs. 10-12), or one factor per cell, the smallest its faces need against all its "
