@@ -109,8 +109,8 @@ inline double venkatakrishnan_factor_smooth(double delta, double up, double down
 // factor of 1 on every face stays 1), is 0 where any x_i is (a face that needs first order gets
 // it, as with the sharp minimum), and lies in [min, n^(1/p) min]. An additive smoothing such as
 // (a + b + w - sqrt((a - b)^2 + w^2)) / 2 instead leaves about w of the increment where a face
-// needs none: such cells beside the coarse capsule's shoulder then flip between two states from
-// one iteration to the next, and the residual stops falling.
+// needs none: a few cells beside the coarse capsule's shoulder then cycle, and the residual stops
+// falling.
 // p a power of 2 (the powers by squaring).
 inline double smooth_min_nonnegative(const double* x, int n, int p) {
   double lo = x[0];
