@@ -448,7 +448,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                        {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
                        {"vacuum_cells_total", r.total_vacuum_cells},
                        {"last_fallback_iteration", r.last_fallback_iteration},
-                       {"first_order_cells_at_end", r.first_order_cells_at_end},
+                       {"first_order_cells_at_end", residual.first_order_cells()},
                        {"held_cell_releases", r.held_releases},
                        {"seconds", r.seconds}};
         std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down "

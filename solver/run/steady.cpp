@@ -176,7 +176,6 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (last_by_cm) { out.stopped_by = "cm_band"; break; }
   }
   if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
-  out.first_order_cells_at_end = residual.first_order_cells();
   residual.set_order(order);  // a run that ended in its first-order start leaves the case's order
   out.fallback_steps = lu_sgs ? lu_fallback_steps : rk.fallback_steps();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -41,8 +41,7 @@ struct SteadyResult {
   long total_fallback_cells = 0;
   long total_vacuum_cells = 0;
   long last_fallback_iteration = 0;  // the last iteration in which the fallback fired (0: never)
-  long first_order_cells_at_end = 0;  // cells held at first order in the answer's operator
-  int held_releases = 0;              // times steady.release_held_after let held cells back
+  int held_releases = 0;  // times steady.release_held_after let held cells back
   std::vector<int32_t> fallback_steps;  // per cell: steps in which the fallback fired there
   double seconds = 0;
 };
