@@ -154,9 +154,7 @@ void Residual::limit_cells() {
     PrimitiveArray lo = wc, hi = wc;
     double radius = 0.0;  // the velocity: the largest |u_j - u_c| of the neighbours
     for (int k = 0; k < 4; ++k) {
-      const mesh::Index f = mesh_.cell_faces[c][k];
-      const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
-      const PrimitiveArray w = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
+      const PrimitiveArray w = neighbour_w(c, k);
       for (int v = 0; v < 5; ++v) lo[v] = std::min(lo[v], w[v]), hi[v] = std::max(hi[v], w[v]);
       if (vector) radius = std::max(radius, velocity_difference(w, wc).norm());
     }
@@ -185,11 +183,7 @@ void Residual::limit_cells_smooth() {
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     const PrimitiveArray& wc = cell_w_[c];
     std::array<PrimitiveArray, 4> nb;
-    for (int k = 0; k < 4; ++k) {
-      const mesh::Index f = mesh_.cell_faces[c][k];
-      const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
-      nb[k] = j >= 0 ? cell_w_[j] : boundary_neighbour(f);
-    }
+    for (int k = 0; k < 4; ++k) nb[k] = neighbour_w(c, k);
     // The neighbours' range, widened smoothly by the variable's own eps (its width).
     PrimitiveArray lo = wc, hi = wc, eps2{};
     for (int v = 0; v < 5; ++v) {
@@ -228,6 +222,7 @@ void Residual::limit_cells_smooth() {
     }
     PrimitiveArray phi;
     for (int v = 0; v < 5; ++v) {
+      if (vector && (v == 2 || v == 3)) continue;  // the velocity's one factor, phi[1]
       const double x[4] = {face_phi[0][v], face_phi[1][v], face_phi[2][v], face_phi[3][v]};
       phi[v] = smooth_min_nonnegative(x, 4, kFaceFactorPower);
     }
@@ -275,6 +270,12 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
     }
   }
   return out;
+}
+
+PrimitiveArray Residual::neighbour_w(mesh::Index c, int k) const {
+  const mesh::Index f = mesh_.cell_faces[c][k];
+  const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
+  return j >= 0 ? cell_w_[j] : boundary_neighbour(f);
 }
 
 PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {

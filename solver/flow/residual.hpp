@@ -174,6 +174,7 @@ class Residual {
   // Reconstructed primitive state of cell c on its local face k, limited against w_other.
   PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
   PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
+  PrimitiveArray neighbour_w(mesh::Index c, int k) const;  // across cell c's local face k
   // The owner-side (and neighbour-side) face states; false if reconstruction fell back.
   bool face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const;
 
