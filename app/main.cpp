@@ -218,6 +218,7 @@ int main(int argc, char** argv) {
   verify->add_option("--level", verify_opt.level, "Mesh level (default: the one the threshold refers to)")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
+  verify->add_option("--studies", verify_opt.studies, "mesh-families: the mesh-study folders to compare (two or more)");
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
   std::string study_path, study_out;

@@ -1,6 +1,7 @@
 #include "mesh_step.hpp"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -40,6 +41,14 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   const geom::AxisymmetricBody body = meshgen::body_from_case(c);
   const meshgen::MesherOptions opt = meshgen::mesher_options_from_case(c);
   meshgen::MesherTimings timings;
+  // Gmsh's own .msh file goes to the output folder too, once the folder may be touched.
+  const bool gmsh = c.mesh.file.empty() && c.mesh.generator == "gmsh";
+  const std::string gmsh_file =
+      gmsh ? (fs::temp_directory_path() / ("freetrim-mesh-" + std::to_string(::getpid()) + ".msh")).string() : "";
+  struct Remove {
+    std::string p;
+    ~Remove() { if (!p.empty()) { std::error_code ec; std::filesystem::remove(p, ec); } }
+  } remove_gmsh_file{gmsh_file};
   mesh::RawMesh raw;
   std::string source;
   if (!c.mesh.file.empty()) {
@@ -49,10 +58,10 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   } else {
     source = c.source + " (" + c.mesh.level + " mesh)";
     if (verbose)
-      std::cout << "meshing " << body.name() << ", level " << c.mesh.level << " (size scale "
-                << c.mesh.size_scale << "), far field radius " << opt.farfield_radius
+      std::cout << "meshing " << body.name() << " (" << (gmsh ? "Gmsh" : "CGAL") << "), level " << c.mesh.level
+                << " (size scale " << c.mesh.size_scale << "), far field radius " << opt.farfield_radius
                 << " D ...\n" << std::flush;
-    raw = meshgen::generate_mesh(c, &timings);
+    raw = meshgen::generate_mesh(c, &timings, gmsh_file);
   }
   const double mesh_seconds = seconds_since(t0);  // meshing, or reading the file
   MeshStep step{mesh::TetMesh::build(std::move(raw), source), {}};
@@ -74,12 +83,14 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   const mesh::RawMesh written = m.to_raw();
   io::write_native_mesh(ftm, written);
   io::write_vtu_mesh(vtu, written);
+  if (gmsh) fs::copy_file(gmsh_file, out_dir + "/mesh.msh", fs::copy_options::overwrite_existing);
 
   auto& s = step.summary;
   s["case"] = c.source;
   s["body"] = body.name();
   s["mesh_source"] = c.mesh.file.empty() ? "generated" : c.mesh.file;
   s["level"] = c.mesh.file.empty() ? c.mesh.level : "file";
+  if (c.mesh.file.empty()) s["generator"] = c.mesh.generator;
   s["size_scale"] = c.mesh.size_scale;
   s["nodes"] = m.n_nodes();
   s["cells"] = m.n_cells();
@@ -122,6 +133,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["seconds"] = seconds_since(t0);
   s["peak_rss_mib"] = peak_rss_mib();
   s["files"] = {ftm, vtu, out_dir + "/case.json", out_dir + "/mesh_summary.json"};
+  if (gmsh) s["files"].push_back(out_dir + "/mesh.msh");
   write_json(out_dir + "/mesh_summary.json", s);
 
   if (verbose) {
@@ -142,7 +154,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
     else
       std::cout << "read from the mesh cache " << timings.cache_file;
     std::cout << "), peak memory " << peak_rss_mib()
-              << " MiB\n  wrote " << ftm << ", " << vtu << "\n";
+              << " MiB\n  wrote " << ftm << ", " << vtu << (gmsh ? ", " + out_dir + "/mesh.msh" : "") << "\n";
   }
   return step;
 }

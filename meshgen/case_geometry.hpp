@@ -18,8 +18,10 @@ std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c);
 std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const io::Case& c);
 // How many Mesh_3 size bounds an edge comes out long, about (the sizes are bounds on circumradii).
 inline constexpr double kEdgeOverBound = 1.5;
-// The case's body meshed with the case's options (CGAL; in the ft_cgal_mesher library).
-mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr);
+// The case's body meshed with the case's options by the case's mesh.generator (CGAL Mesh_3 or
+// Gmsh; in the ft_cgal_mesher library). A Gmsh mesh's .msh file is also left at msh_out when
+// that is given.
+mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr, const std::string& msh_out = "");
 // The reference capsule (every default of the schema) at a mesh level: what the verifications
 // and the benchmark use.
 io::Case reference_capsule_case(const std::string& level);

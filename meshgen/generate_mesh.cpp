@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,26 +12,48 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "gmsh_mesher.hpp"
 #include "io/native_mesh.hpp"
 
 namespace ft::meshgen {
+
+namespace {
+// The case's generator on the case's body and options. Gmsh's mesh passes through a .msh file:
+// msh_path, or a temporary one removed after reading.
+mesh::RawMesh run_generator(const io::Case& c, const std::string& msh_path, MesherTimings* timings) {
+  if (c.mesh.generator != "gmsh") return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
+  if (!msh_path.empty())
+    return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), msh_path, timings);
+  static std::atomic<int> serial{0};
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
+                                    ("freetrim-gmsh-" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + ".msh");
+  struct Remove {
+    std::filesystem::path p;
+    ~Remove() { std::error_code ec; std::filesystem::remove(p, ec); }
+  } remove{tmp};
+  return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), tmp.string(), timings);
+}
+}  // namespace
 
 // With FREETRIM_MESH_CACHE set to a folder (verify/run_all.sh sets a fresh one for each call), a
 // mesh is made once per geometry and mesh keys and kept there as the mesher returned it
 // (mesh_<hash>.ftm, with the keys and the mesher's figures beside it in mesh_<hash>.json); the
 // next request reads it: the same bits, as the mesher is deterministic, without its seconds.
-mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings) {
+mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings, const std::string& msh_out) {
   const char* cache = std::getenv("FREETRIM_MESH_CACHE");
-  if (cache == nullptr || *cache == '\0')
-    return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
+  if (cache == nullptr || *cache == '\0') return run_generator(c, msh_out, timings);
   const std::string key = nlohmann::ordered_json{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}}.dump();
   std::ostringstream stem;
   stem << cache << "/mesh_" << std::hex << std::hash<std::string>{}(key);
-  const std::string ftm = stem.str() + ".ftm", sidecar = stem.str() + ".json";
+  const std::string ftm = stem.str() + ".ftm", sidecar = stem.str() + ".json", msh = stem.str() + ".msh";
+  const bool gmsh = c.mesh.generator == "gmsh";
   std::ifstream in(sidecar);
   if (in) {
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (!j.is_discarded() && j.value("key", "") == key && std::filesystem::exists(ftm)) {
+    if (!j.is_discarded() && j.value("key", "") == key && std::filesystem::exists(ftm) &&
+        (!gmsh || std::filesystem::exists(msh))) {
+      if (gmsh && !msh_out.empty())
+        std::filesystem::copy_file(msh, msh_out, std::filesystem::copy_options::overwrite_existing);
       if (timings) {
         *timings = MesherTimings{};
         timings->boundary_faces_off_surface = j.value("boundary_faces_off_surface", size_t(0));
@@ -39,12 +62,17 @@ mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings) {
       return io::read_native_mesh(ftm);
     }
   }
-  MesherTimings t;
-  mesh::RawMesh raw = mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), &t);
   std::filesystem::create_directories(cache);
   // Written under temporary names and renamed, so that a process beside this one (a study's
   // members) reads a whole file or none.
   const std::string tmp = stem.str() + ".tmp" + std::to_string(::getpid());
+  MesherTimings t;
+  mesh::RawMesh raw = run_generator(c, gmsh ? tmp + ".msh" : "", &t);
+  if (gmsh) {
+    if (!msh_out.empty())
+      std::filesystem::copy_file(tmp + ".msh", msh_out, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::rename(tmp + ".msh", msh);
+  }
   io::write_native_mesh(tmp + ".ftm", raw);
   std::filesystem::rename(tmp + ".ftm", ftm);
   {

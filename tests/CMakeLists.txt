@@ -11,6 +11,7 @@ add_executable(unit_tests
   test_taylor_maccoll.cpp
   test_grid_convergence.cpp
   test_study_verdict.cpp
+  test_mesh_families.cpp
   test_mesh_study.cpp
   test_sweep_angles.cpp
   test_steady.cpp
@@ -31,9 +32,9 @@ set(FREETRIM_TEST_ENV "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
 # (ENVIRONMENT last: PROPERTIES is a list, and the environment's list is spliced into it)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT "${FREETRIM_TEST_ENV}")
 
-# Tests that mesh with CGAL (seconds each): the mesher's contract on real capsule meshes.
-add_executable(mesher_tests test_mesher.cpp)
-target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_geometry ft_core GTest::gtest_main)
+# Tests that mesh with CGAL or Gmsh (seconds each): the meshers' contracts on real capsule meshes.
+add_executable(mesher_tests test_mesher.cpp test_gmsh_mesher.cpp)
+target_link_libraries(mesher_tests PRIVATE ft_cgal_mesher ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(mesher_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 ENVIRONMENT "${FREETRIM_TEST_ENV}")
 

@@ -97,6 +97,18 @@ TEST(CaseFile, SmoothLimiterSwitchesNeedTheCellScopeVenkatakrishnan) {
                                "limiter_scope": "cell", "reference_velocity": "freestream"}})"), "");
 }
 
+TEST(CaseFile, GmshGeneratorRefusesTheCgalMesherKeys) {
+  for (const char* key : {"odt_iterations\": 5", "sliver_bound_deg\": 10", "outflow_plane_x\": 0.5"}) {
+    const std::string e = error_of(std::string(R"({"mesh": {"generator": "gmsh", ")") + key +
+                                   R"(}, "flow": {"reference_velocity": "freestream"}})");
+    EXPECT_NE(e.find("\"mesh." + std::string(key).substr(0, std::string(key).find('"')) + "\""), std::string::npos) << e;
+    EXPECT_NE(e.find("does not use it"), std::string::npos) << e;
+  }
+  EXPECT_EQ(error_of(R"({"mesh": {"generator": "gmsh", "odt_iterations": 0, "shoulder_edges": 21},
+                        "flow": {"reference_velocity": "freestream"}})"), "");
+  EXPECT_EQ(error_of(R"({"mesh": {"odt_iterations": 5}, "flow": {"reference_velocity": "freestream"}})"), "");
+}
+
 TEST(CaseFile, MissingRequiredKeyAndBadJsonAreErrors) {
   const std::string e = error_of("{}");
   EXPECT_NE(e.find("\"flow.reference_velocity\""), std::string::npos) << e;

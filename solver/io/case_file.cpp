@@ -151,6 +151,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.geometry.center_of_gravity = vec3(g["center_of_gravity"]);
   const J& m = r["mesh"];
   c.mesh.level = m["level"];
+  c.mesh.generator = m["generator"];
   c.mesh.size_scale = m["size_scale"];
   c.mesh.file = m["file"].is_null() ? "" : m["file"].get<std::string>();
   c.mesh.refine_centre = vec3(m["refine_centre"]);
@@ -284,6 +285,13 @@ Case parse_case(const std::string& text, const std::string& source) {
   if (resolved["mesh"]["shoulder_edges"].get<double>() > 0 && resolved["geometry"]["body"] != "capsule")
     fail(source, "mesh.shoulder_edges", "only a capsule has a shoulder (the body is " +
                                             in_quotes(resolved["geometry"]["body"].get<std::string>()) + ")");
+  if (resolved["mesh"]["generator"] == "gmsh") {
+    // Keys of CGAL's optimisers and of the cut domain: a value other than the default is refused,
+    // never silently left unused.
+    for (const char* key : {"mesh.odt_iterations", "mesh.sliver_bound_deg", "mesh.outflow_plane_x"})
+      if (const J* given = find_key(in, key); given && *given != find_schema_key(key)->default_value)
+        fail(source, key, "a CGAL mesher key; mesh.generator \"gmsh\" does not use it");
+  }
   if (resolved["flow"]["limiter_switches"] == "smooth" &&
       (resolved["flow"]["limiter"] != "venkatakrishnan" || resolved["flow"]["limiter_scope"] != "cell"))
     fail(source, "flow.limiter_switches",

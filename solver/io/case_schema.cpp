@@ -102,6 +102,9 @@ std::vector<SchemaKey> build() {
              "Mesh level; each level about doubles the cell count of the one before"),
       num("mesh.size_scale", 1.0, 0.05, 20, "Size factor for level 'custom' (named levels set it)"),
       optional_text("mesh.file", "Use this mesh (.ftm, .vtu or Gmsh .msh) instead of meshing"),
+      choice("mesh.generator", "cgal", {"cgal", "gmsh"},
+             "Mesh generator: CGAL Mesh_3, or the Gmsh library (OpenCASCADE geometry, Delaunay "
+             "tetrahedra, read back through its .msh file) with the same size keys as edge lengths"),
       num("mesh.farfield_radius", 5.0, 1.5, 100,
           "Far-field sphere radius, centred at the centre of gravity [D]"),
       // Sizes are CGAL Mesh_3 bounds (facet surface-ball and cell circumradius); edges come out
