@@ -18,6 +18,7 @@
 #include <algorithm>
 
 #include "mesh_study.hpp"
+#include "variant_study.hpp"
 #include "output_folder.hpp"
 #include "resume_check.hpp"
 #include "study_verdict.hpp"
@@ -38,7 +39,7 @@ extern "C" void study_stop(int) { g_study_stop = 1; }
 struct Member {
   std::string name, case_path, dir;
   double alpha0 = NAN;        // kind "initial_angle": the release angle
-  std::string level;          // kind "mesh": the level's name
+  std::string level;          // kind "mesh": the level's name; kind "variants": the variant's
   double alpha_static = NAN;  // kind "mesh" from static trims: the steady run's angle
 };
 
@@ -121,6 +122,23 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
       Member m = derived(base_name + "_alpha" + number_name(a.get<double>()), j, fs::path(base_file).parent_path());
       m.alpha0 = a.get<double>();
       out.push_back(m);
+    }
+    return out;
+  }
+  if (kind == "variants") {  // each variant's overrides merged into the base case; one steady run per angle
+    const std::vector<double> angles = mesh_study_static_angles(path, st);
+    for (const StudyVariant& v : study_variants(path, st)) {
+      json j = base;
+      j.merge_patch(v.overrides);
+      for (double a : angles) {
+        json ja = j;
+        ja["dynamics"] = {{"mode", "fixed"}};
+        ja["flow"]["alpha_deg"] = a;
+        Member m = derived(base_name + "_" + v.name + "_alpha" + number_name(a), ja, fs::path(base_file).parent_path());
+        m.level = v.name;
+        m.alpha_static = a;
+        out.push_back(m);
+      }
     }
     return out;
   }
@@ -234,19 +252,22 @@ json run_study(const std::string& path, int parallel_override, const std::string
   const json st = read_json(path, "study file");
   if (!st.is_object()) throw io::CaseError(path + ": a study file is one JSON object");
   const std::vector<std::string> keys{"name", "kind", "cases", "base_case", "initial_angles_deg", "levels",
-                                      "trim_from", "static_angles_deg", "parallel", "max_steps", "overrides", "output"};
+                                      "trim_from", "static_angles_deg", "variants", "parallel", "max_steps", "overrides", "output"};
   for (const auto& [k, v] : st.items())
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
       const std::string near = io::closest_name(k, keys);
       bad(path, k, "unknown key" + (near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
     }
   if (!st.contains("kind") || !st["kind"].is_string() ||
-      (st["kind"] != "cases" && st["kind"] != "initial_angle" && st["kind"] != "mesh"))
-    bad(path, "kind", "required, one of \"cases\", \"initial_angle\", \"mesh\"");
+      (st["kind"] != "cases" && st["kind"] != "initial_angle" && st["kind"] != "mesh" && st["kind"] != "variants"))
+    bad(path, "kind", "required, one of \"cases\", \"initial_angle\", \"mesh\", \"variants\"");
   const std::string kind = st["kind"];
   if (kind != "mesh")
-    for (const char* k : {"trim_from", "static_angles_deg", "levels"})
+    for (const char* k : {"trim_from", "levels"})
       if (st.contains(k)) bad(path, k, "only for kind \"mesh\"");
+  if (kind != "mesh" && kind != "variants" && st.contains("static_angles_deg"))
+    bad(path, "static_angles_deg", "only for kinds \"mesh\" and \"variants\"");
+  if (kind != "variants" && st.contains("variants")) bad(path, "variants", "only for kind \"variants\"");
   if (st.contains("overrides") && !st["overrides"].is_object())
     bad(path, "overrides", "must be an object of case keys, merged into every run's case");
   // Each key's type checked here, so that no raw JSON type error reaches the user.
@@ -414,6 +435,11 @@ json run_study(const std::string& path, int parallel_override, const std::string
     out["levels"] = mesh_study_level_rows(mesh_study_levels(path, st), rows, trim_from);
     if (const json r = mesh_study_richardson(out["levels"]); !r.is_null()) out["richardson"] = r;
   }
+  if (kind == "variants") {
+    out["trim_from"] = "static";
+    out["static_angles_deg"] = mesh_study_static_angles(path, st);
+    out["variants"] = variant_study_rows(study_variants(path, st), rows);
+  }
   const bool stopped = g_study_stop || !interrupted.empty();
   out["status"] = stopped ? "interrupted" : all_met ? "complete" : "incomplete";
   const StudyVerdict verdict = study_verdict(out);
@@ -465,6 +491,16 @@ json run_study(const std::string& path, int parallel_override, const std::string
       std::cout << std::setw(16) << field(l, "level") << std::setw(10) << field(l, "cells") << std::setw(10)
                 << shown(l, "min_dihedral_deg", 4) << std::setw(10) << shown(l, "shoulder_edges_along", 3)
                 << (l.contains("alpha_trim_deg") ? shown(l, "alpha_trim_deg", 8) : "- (" + field(l, "why_no_trim") + ")") << "\n";
+    std::cout << std::right;
+  }
+  if (out.contains("variants")) {
+    std::cout << "\n" << std::left << std::setw(28) << "variant" << std::setw(16) << "alpha_trim_deg" << "minus the first\n";
+    for (const auto& v : out["variants"])
+      std::cout << std::setw(28) << field(v, "variant") << std::setw(16)
+                << (v.contains("alpha_trim_deg") ? shown(v, "alpha_trim_deg", 8) : "-")
+                << (v.contains("trim_minus_first_deg") ? shown(v, "trim_minus_first_deg", 4)
+                                                       : v.contains("why_no_trim") ? field(v, "why_no_trim") : "-")
+                << "\n";
     std::cout << std::right;
   }
   if (out.contains("richardson") && out["richardson"]["observed_order"].is_number())

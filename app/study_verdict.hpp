@@ -10,6 +10,8 @@
 //     oscillatory), GCI(fine) is at most kMeshGciDeg, their refinement ratios are at least
 //     kMeshRatioMin (Celik et al. 2008: "desirable that r be greater than 1.3") and no level's
 //     minimum dihedral angle is below kMeshMinDihedralDeg (the mesher's quality bound);
+//   variants (one mesh, several discretisation choices: a table that measures the trim's
+//     sensitivity and bounds none): every run converged and every variant has a trim;
 //   short runs (max_steps: a smoke test of the chain, no trims): none failed.
 // A run stopped at a limit cycle has not met its criterion: its cycle's mean is no trim.
 #include <algorithm>
@@ -71,6 +73,19 @@ inline StudyVerdict study_verdict(const nlohmann::ordered_json& study) {
     v.passed = complete && r.is_object() && get(r, "oscillatory") == false && gci.is_number() &&
                gci.get<double>() <= kMeshGciDeg && at_least("r21", kMeshRatioMin) && at_least("r32", kMeshRatioMin) &&
                !(worst_dihedral < kMeshMinDihedralDeg);
+    return v;
+  }
+  if (kind == "variants") {
+    json minus = json::array();
+    bool every = true;
+    for (const auto& row : study.value("variants", json::array())) {
+      minus.push_back(get(row, "trim_minus_first_deg"));
+      every = every && get(row, "alpha_trim_deg").is_number();
+    }
+    v.threshold = "every run converged and every variant has a static trim (measured: each variant's trim minus the "
+                  "first's [deg]; the table bounds no difference)";
+    v.measured = minus;
+    v.passed = complete && every && !minus.empty();
     return v;
   }
   v.threshold = "every run met its trim criterion";

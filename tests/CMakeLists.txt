@@ -12,6 +12,7 @@ add_executable(unit_tests
   test_grid_convergence.cpp
   test_study_verdict.cpp
   test_mesh_families.cpp
+  test_variant_study.cpp
   test_mesh_study.cpp
   test_sweep_angles.cpp
   test_steady.cpp
@@ -19,6 +20,7 @@ add_executable(unit_tests
   test_inputs.cpp
   ${CMAKE_SOURCE_DIR}/app/resume_check.cpp
   ${CMAKE_SOURCE_DIR}/app/mesh_study.cpp
+  ${CMAKE_SOURCE_DIR}/app/variant_study.cpp
 )
 target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")

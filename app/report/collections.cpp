@@ -10,7 +10,8 @@ namespace ft::app::report {
 namespace {
 
 std::string study_kind_text(const std::string& kind) {
-  return kind == "cases" ? "the note's cases" : kind == "initial_angle" ? "initial angles" : kind == "mesh" ? "mesh levels" : kind;
+  return kind == "cases" ? "the note's cases" : kind == "initial_angle" ? "initial angles" : kind == "mesh" ? "mesh levels"
+       : kind == "variants" ? "discretisation choices" : kind;
 }
 
 Answer study_answer(const json& st) {
@@ -60,6 +61,22 @@ Answer study_answer(const json& st) {
     if (at(rr, "order_iteration_converged") == false) {
       a.tone = "warn";
       a.lines.push_back("The iteration for the observed order did not converge.");
+    }
+  } else if (kind == "variants" && at(st, "variants").is_array()) {
+    // One mesh, several choices: the range of their trims is the table's answer, bounded by nothing.
+    std::vector<double> v_trims;
+    for (const auto& v : st["variants"])
+      if (at(v, "alpha_trim_deg").is_number()) v_trims.push_back(v["alpha_trim_deg"].get<double>());
+      else a.lines.push_back("Variant " + value_text(at(v, "variant")) + " has no trim: " + value_text(at(v, "why_no_trim")) + ".");
+    a.label = "Static trim under each discretisation choice";
+    if (v_trims.empty()) {
+      a.tone = "bad";
+      a.headline = "No variant has a trim";
+    } else {
+      const auto [lo, hi] = std::minmax_element(v_trims.begin(), v_trims.end());
+      a.headline = "alpha_trim from " + fixed(*lo, 2) + "° to " + fixed(*hi, 2) + "° (range " + fixed(*hi - *lo, 2) + "°)";
+      a.lines.insert(a.lines.begin(), std::to_string(v_trims.size()) + " variants' static trims from steady Cm at " +
+                                          value_text(at(st, "static_angles_deg")) + " deg, each on the same mesh; the table below gives each minus the first's.");
     }
   } else if (kind == "mesh" && at(st, "levels").is_array()) {
     a.tone = status == "interrupted" ? "warn" : "bad";
@@ -159,6 +176,21 @@ json report_study(const fs::path& dir, const json& st) {
     }
     r.table({"level", "cells", "min dihedral [deg]", "edges along the shoulder", "Cm at alpha [deg]", "alpha_trim [deg]"},
             level_rows);
+  }
+  if (kind == "variants" && at(st, "variants").is_array()) {
+    r.heading("Variants");
+    std::vector<std::vector<std::string>> variant_rows;
+    for (const auto& v : st["variants"]) {
+      std::string cms;
+      if (at(v, "cm").is_array())
+        for (size_t i = 0; i < v["cm"].size(); ++i)
+          cms += (i ? ", " : "") + fixed(v["alpha_deg"][i].get<double>(), 1) + ": " + sig(v["cm"][i].get<double>(), 4);
+      variant_rows.push_back({value_text(at(v, "variant")), at(v, "overrides").dump(), cms,
+                              at(v, "alpha_trim_deg").is_number() ? fixed(number(v, "alpha_trim_deg"), 3)
+                                                                  : "- (" + value_text(at(v, "why_no_trim")) + ")",
+                              at(v, "trim_minus_first_deg").is_number() ? fixed(number(v, "trim_minus_first_deg"), 3) : "-"});
+    }
+    r.table({"variant", "case keys", "Cm at alpha [deg]", "alpha_trim [deg]", "minus the first [deg]"}, variant_rows);
   }
   r.heading("Pictures");
   double mean = 0;  // of the runs that met their criterion, as in the answer

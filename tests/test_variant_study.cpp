@@ -1,0 +1,65 @@
+// The variant study (app/variant_study.hpp): its variants, each one's static trim and its
+// difference from the first, and its verdict, on made-up runs' rows.
+#include <gtest/gtest.h>
+
+#include "io/case_file.hpp"
+#include "study_verdict.hpp"
+#include "variant_study.hpp"
+
+using json = nlohmann::ordered_json;
+using namespace ft::app;
+
+namespace {
+std::string error_of(const json& st) {
+  try {
+    study_variants("s.json", st);
+  } catch (const ft::io::CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The steady runs of one variant: Cm = 0.003 (trim - alpha) at 23, 24.5 and 26 deg.
+void add_runs(json& runs, const std::string& variant, double trim, const std::string& status = "complete") {
+  for (double a : {23.0, 24.5, 26.0})
+    runs.push_back({{"run", variant + std::to_string(a)}, {"level", variant}, {"cells", 1000}, {"status", status},
+                    {"alpha_deg", a}, {"cm", 0.003 * (trim - a)}});
+}
+}  // namespace
+
+TEST(VariantStudy, VariantsAreNamedOverridesAndAtLeastTwo) {
+  const json st = {{"variants", {{{"name", "base"}}, {{"name", "sw"}, {"overrides", {{"flow", {{"flux", "steger_warming"}}}}}}}}};
+  const auto v = study_variants("s.json", st);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].overrides, json::object());
+  EXPECT_EQ(v[1].overrides["flow"]["flux"], "steger_warming");
+  EXPECT_NE(error_of({{"variants", {{{"name", "a"}}}}}).find("at least two"), std::string::npos);
+  EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "a"}}}}}).find("appears twice"), std::string::npos);
+  EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "b"}, {"flow", 1}}}}}).find("not \"flow\""), std::string::npos);
+  EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "../b"}}}}}).find("plain file name"), std::string::npos);
+}
+
+TEST(VariantStudy, EachVariantsTrimAndItsDifferenceFromTheFirst) {
+  const std::vector<StudyVariant> variants{{"base", json::object()}, {"sw", {{"flow", {{"flux", "steger_warming"}}}}},
+                                           {"minmod", {{"flow", {{"limiter", "minmod"}}}}}};
+  json runs = json::array();
+  add_runs(runs, "base", 24.2);
+  add_runs(runs, "sw", 24.5);
+  add_runs(runs, "minmod", 24.9, "incomplete");  // did not converge: no trim
+  const json rows = variant_study_rows(variants, runs);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1]["variant"], "sw");
+  EXPECT_EQ(rows[1]["overrides"]["flow"]["flux"], "steger_warming");
+  EXPECT_NEAR(rows[0]["alpha_trim_deg"].get<double>(), 24.2, 1e-9);
+  EXPECT_NEAR(rows[1]["trim_minus_first_deg"].get<double>(), 0.3, 1e-9);
+  EXPECT_FALSE(rows[2].contains("alpha_trim_deg"));
+  EXPECT_EQ(rows[2]["why_no_trim"], "not every angle converged (status \"complete\")");
+
+  // The verdict: every variant needs a trim; the differences are measured, not bounded.
+  json st = {{"kind", "variants"}, {"status", "incomplete"}, {"runs", runs}, {"variants", rows}};
+  EXPECT_FALSE(study_verdict(st).passed);
+  json two = {{"kind", "variants"}, {"status", "complete"}, {"runs", json::array()},
+              {"variants", {rows[0], rows[1]}}};
+  EXPECT_TRUE(study_verdict(two).passed);
+  EXPECT_NEAR(study_verdict(two).measured[1].get<double>(), 0.3, 1e-9);
+}
