@@ -125,25 +125,29 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
     }
     return out;
   }
-  if (kind == "variants") {  // each variant's overrides merged into the base case; one steady run per angle
+  // One steady run (dynamics.mode "fixed") of case j at each angle, for a mesh level or a variant.
+  auto add_static_runs = [&](const json& j, const std::string& group, const std::vector<double>& angles) {
+    for (double a : angles) {
+      json ja = j;
+      ja["dynamics"] = {{"mode", "fixed"}};
+      ja["flow"]["alpha_deg"] = a;
+      Member m = derived(base_name + "_" + group + "_alpha" + number_name(a), ja, fs::path(base_file).parent_path());
+      m.level = group;
+      m.alpha_static = a;
+      out.push_back(m);
+    }
+  };
+  if (kind == "variants") {  // each variant's overrides merged into the base case
     const std::vector<double> angles = mesh_study_static_angles(path, st);
     for (const StudyVariant& v : study_variants(path, st)) {
       json j = base;
       j.merge_patch(v.overrides);
-      for (double a : angles) {
-        json ja = j;
-        ja["dynamics"] = {{"mode", "fixed"}};
-        ja["flow"]["alpha_deg"] = a;
-        Member m = derived(base_name + "_" + v.name + "_alpha" + number_name(a), ja, fs::path(base_file).parent_path());
-        m.level = v.name;
-        m.alpha_static = a;
-        out.push_back(m);
-      }
+      add_static_runs(j, v.name, angles);
     }
     return out;
   }
   // kind "mesh": each level's mesh keys merged into the base case's; from static trims, one steady
-  // run (dynamics.mode "fixed") per level and angle, else one free run per level.
+  // run per level and angle, else one free run per level.
   const std::string trim_from = mesh_study_trim_from(path, st);
   const std::vector<double> angles = trim_from == "static" ? mesh_study_static_angles(path, st) : std::vector<double>{};
   for (const MeshStudyLevel& level : mesh_study_levels(path, st)) {
@@ -156,15 +160,7 @@ std::vector<Member> members_of(const std::string& path, const json& st, const st
       out.push_back(m);
       continue;
     }
-    for (double a : angles) {
-      json ja = j;
-      ja["dynamics"] = {{"mode", "fixed"}};
-      ja["flow"]["alpha_deg"] = a;
-      Member m = derived(base_name + "_" + level.name + "_alpha" + number_name(a), ja, fs::path(base_file).parent_path());
-      m.level = level.name;
-      m.alpha_static = a;
-      out.push_back(m);
-    }
+    add_static_runs(j, level.name, angles);
   }
   return out;
 }

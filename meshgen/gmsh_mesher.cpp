@@ -8,10 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <set>
 
 #include "case_geometry.hpp"
+#include "io/gmsh_session.hpp"
 #include "io/mesh_files.hpp"
 
 namespace ft::meshgen {
@@ -19,16 +19,6 @@ namespace ft::meshgen {
 namespace {
 using geom::ProfileSegment;
 using geom::Vec2;
-
-// Gmsh is one global state: one model at a time in this process, always finalised.
-std::mutex gmsh_mesher_mutex;
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-};
 
 std::string last_gmsh_error() {
   std::string last;
@@ -97,8 +87,7 @@ mesh::RawMesh mesh_fluid_domain_gmsh(const geom::AxisymmetricBody& body, const M
   const Sizing& sizing = opt.sizing;
   MesherTimings t;
   {
-    std::lock_guard<std::mutex> lock(gmsh_mesher_mutex);
-    GmshSession session;
+    io::GmshSession session;
     try {
       namespace occ = gmsh::model::occ;
       gmsh::model::add("freetrim");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "boundary_checks.hpp"
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "io/mesh_files.hpp"
@@ -26,20 +27,7 @@ TEST(GmshMesher, CapsuleFitsTheBodyAndTheFarField) {
   const auto body = meshgen::body_from_case(c);
   const auto opt = meshgen::mesher_options_from_case(c);
   const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "gmsh coarse");
-  ASSERT_GT(m.count_boundary_faces(mesh::kBody), 1000);
-  ASSERT_GT(m.count_boundary_faces(mesh::kFarField), 500);
-  EXPECT_EQ(m.count_boundary_faces(mesh::kBody) + m.count_boundary_faces(mesh::kFarField), m.n_boundary_faces());
-  const mesh::Vec3 centre = c.geometry.center_of_gravity;
-  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
-    const mesh::Vec3& x = m.face_centroid[f];
-    if (m.boundary_tag[f - m.n_interior_faces] == mesh::kBody) {
-      ASSERT_LT(std::abs(body.signed_distance(x)), 0.01) << "body face " << f;
-      ASSERT_LT(m.face_area[f].dot(body.outward_normal(x)), 0.0) << "body face " << f;
-    } else {
-      ASSERT_NEAR((x - centre).norm(), c.mesh.farfield_radius, 0.05) << "far-field face " << f;
-      ASSERT_GT(m.face_area[f].dot(x - centre), 0.0) << "far-field face " << f;
-    }
-  }
+  expect_tagged_boundary_out_of_the_fluid(m, c);
   // Gmsh places the body's vertices on the OpenCASCADE surface: exact to rounding.
   const meshgen::BodyFit fit = meshgen::body_fit(m, body, opt);
   const meshgen::ExactDomain exact = meshgen::exact_domain(body, opt);

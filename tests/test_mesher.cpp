@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 
+#include "boundary_checks.hpp"
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "mesh/quality.hpp"
@@ -90,24 +91,7 @@ TEST(Mesher, MediumVolumeAndClosedCells) {
 }
 
 TEST(Mesher, BoundaryIsTaggedAndPointsOutOfTheFluid) {
-  const io::Case c = capsule_case("coarse");
-  const auto body = meshgen::body_from_case(c);
-  const mesh::TetMesh& m = meshed("coarse").mesh;
-  const mesh::Vec3 centre = c.geometry.center_of_gravity;
-  ASSERT_GT(m.count_boundary_faces(mesh::kBody), 1000);
-  ASSERT_GT(m.count_boundary_faces(mesh::kFarField), 500);
-  EXPECT_EQ(m.count_boundary_faces(mesh::kBody) + m.count_boundary_faces(mesh::kFarField),
-            m.n_boundary_faces());
-  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
-    const mesh::Vec3& x = m.face_centroid[f];
-    if (m.boundary_tag[f - m.n_interior_faces] == mesh::kBody) {
-      ASSERT_LT(std::abs(body.signed_distance(x)), 0.01) << "body face " << f;
-      ASSERT_LT(m.face_area[f].dot(body.outward_normal(x)), 0.0) << "body face " << f;
-    } else {
-      ASSERT_NEAR((x - centre).norm(), c.mesh.farfield_radius, 0.05) << "far-field face " << f;
-      ASSERT_GT(m.face_area[f].dot(x - centre), 0.0) << "far-field face " << f;
-    }
-  }
+  expect_tagged_boundary_out_of_the_fluid(meshed("coarse").mesh, capsule_case("coarse"));
 }
 
 TEST(Mesher, EachLevelAboutDoublesTheCells) {

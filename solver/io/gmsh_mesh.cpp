@@ -4,9 +4,9 @@
 #include <gmsh.h>
 
 #include <climits>
-#include <mutex>
 #include <unordered_map>
 
+#include "gmsh_session.hpp"
 #include "isolated_reader.hpp"
 #include "mesh_files.hpp"
 
@@ -16,21 +16,10 @@ using mesh::MeshError;
 
 namespace {
 constexpr int kGmshTriangle = 2, kGmshTetrahedron = 4;
-
-// Gmsh is one global state: one session at a time, always finalised.
-std::mutex gmsh_mutex;
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-};
 }  // namespace
 
 namespace {
 mesh::RawMesh read_gmsh_in_process(const std::string& path) {
-  std::lock_guard<std::mutex> lock(gmsh_mutex);
   GmshSession session;
   try {
     gmsh::open(path);
