@@ -120,8 +120,9 @@ json mesh_study_level_rows(const std::vector<MeshStudyLevel>& levels, const json
       row["converged"] = all_met && n > 0;
       // A level's trim counts only when every angle converged (a Cm of an unconverged flow is shown, not used).
       if (row["converged"] == true && row.contains("static_trim_deg")) row["alpha_trim_deg"] = row["static_trim_deg"];
-      if (!row.contains("static_trim_deg")) row["why_no_trim"] = "Cm does not change from + to - over the angles";
-      else if (row["converged"] != true) row["why_no_trim"] = "not every angle converged (status \"complete\")";
+      // An angle that did not converge says so first: its missing Cm may be why there is no change of sign.
+      if (row["converged"] != true) row["why_no_trim"] = "not every angle converged (status \"complete\")";
+      else if (!row.contains("static_trim_deg")) row["why_no_trim"] = "Cm does not change from + to - over the angles";
     } else if (!row.contains("alpha_trim_deg")) {
       row["why_no_trim"] = n == 0 ? "no run" : "its free run did not meet its trim criterion";
     }

@@ -154,7 +154,8 @@ json report_study(const fs::path& dir, const json& st) {
     if (fs::exists(h)) histories.push_back({value_text(at(run, "run")), h});
   }
   if (steady_runs)
-    r.table({"run", "mesh level", "cells", "alpha [deg]", "status", "stopped by", "Cm", "iterations", "residual down [orders]", "[s]"},
+    r.table({"run", kind == "variants" ? "variant" : "mesh level", "cells", "alpha [deg]", "status", "stopped by", "Cm",
+             "iterations", "residual down [orders]", "[s]"},
             rows, 4);
   else
     r.table({"run", "initial alpha [deg]", "mesh level", "cells", "status", "stopped by", "alpha_trim [deg]", "alpha at the end [deg]",
