@@ -1,7 +1,6 @@
 #include "mesh_step.hpp"
 
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -9,11 +8,13 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "case_geometry.hpp"
 #include "io/mesh_files.hpp"
 #include "io/native_mesh.hpp"
 #include "io/output_file.hpp"
+#include "io/temporary_file.hpp"
 #include "mesh/quality.hpp"
 
 namespace ft::app {
@@ -43,12 +44,8 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   meshgen::MesherTimings timings;
   // Gmsh's own .msh file goes to the output folder too, once the folder may be touched.
   const bool gmsh = c.mesh.file.empty() && c.mesh.generator == "gmsh";
-  const std::string gmsh_file =
-      gmsh ? (fs::temp_directory_path() / ("freetrim-mesh-" + std::to_string(::getpid()) + ".msh")).string() : "";
-  struct Remove {
-    std::string p;
-    ~Remove() { if (!p.empty()) { std::error_code ec; std::filesystem::remove(p, ec); } }
-  } remove_gmsh_file{gmsh_file};
+  const auto gmsh_tmp = gmsh ? std::make_unique<io::TemporaryFile>("freetrim_gmsh", ".msh") : nullptr;
+  const std::string gmsh_file = gmsh ? gmsh_tmp->path() : "";
   mesh::RawMesh raw;
   std::string source;
   if (!c.mesh.file.empty()) {

@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 
 #include "gmsh_mesher.hpp"
 #include "io/native_mesh.hpp"
+#include "io/temporary_file.hpp"
 
 namespace ft::meshgen {
 
@@ -24,14 +24,8 @@ mesh::RawMesh run_generator(const io::Case& c, const std::string& msh_path, Mesh
   if (c.mesh.generator != "gmsh") return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
   if (!msh_path.empty())
     return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), msh_path, timings);
-  static std::atomic<int> serial{0};
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() /
-                                    ("freetrim-gmsh-" + std::to_string(::getpid()) + "-" + std::to_string(serial++) + ".msh");
-  struct Remove {
-    std::filesystem::path p;
-    ~Remove() { std::error_code ec; std::filesystem::remove(p, ec); }
-  } remove{tmp};
-  return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), tmp.string(), timings);
+  const io::TemporaryFile tmp("freetrim_gmsh", ".msh");
+  return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), tmp.path(), timings);
 }
 }  // namespace
 

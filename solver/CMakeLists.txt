@@ -11,6 +11,7 @@ add_library(ft_core
   io/input_file.cpp
   io/json_input.cpp
   io/output_file.cpp
+  io/temporary_file.cpp
   flow/flux.cpp
   flow/residual.cpp
   flow/reconstruction.cpp

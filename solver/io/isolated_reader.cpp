@@ -9,25 +9,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <new>
 
 #include "mesh/tet_mesh.hpp"
 #include "native_mesh.hpp"
+#include "temporary_file.hpp"
 
 namespace ft::io {
 
 using mesh::MeshError;
 
 namespace {
-// A unique handover file in the temporary directory (mkstemp: concurrent readers never share one).
-std::string make_handover_file() {
-  std::string name = (std::filesystem::temp_directory_path() / "freetrim_mesh_XXXXXX").string();
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) throw MeshError("cannot create a temporary file in " + std::filesystem::temp_directory_path().string());
-  ::close(fd);
-  return name;
-}
-
 // Seconds of CPU a reader may take: generous for a mesh of this size (the readers run at tens of
 // MB/s), so that only a reader caught in a loop reaches it.
 rlim_t cpu_seconds(uintmax_t file_size) { return rlim_t(60 + file_size / (1024 * 1024) * 10); }
@@ -37,15 +30,15 @@ mesh::RawMesh read_mesh_isolated(const std::string& path, const std::string& for
                                  const std::function<mesh::RawMesh(const std::string&)>& read) {
   std::error_code size_error;
   const uintmax_t size = std::filesystem::file_size(path, size_error);
-  const std::string handover = make_handover_file();
-  struct Remove {
-    const std::string& p;
-    ~Remove() {  // (and the temporary of its atomic write, should the child die writing it)
-      std::error_code e;
-      std::filesystem::remove(p, e);
-      std::filesystem::remove(p + ".tmp", e);
-    }
-  } remove{handover};
+  // The child hands the mesh back in a unique file (removed with the temporary of its atomic
+  // write, should the child die writing it).
+  std::unique_ptr<TemporaryFile> handover_file;
+  try {
+    handover_file = std::make_unique<TemporaryFile>("freetrim_mesh");
+  } catch (const std::runtime_error& e) {
+    throw MeshError(e.what());
+  }
+  const std::string& handover = handover_file->path();
   int pipe_fd[2];
   if (::pipe(pipe_fd) != 0) return read(path);
   std::fflush(nullptr);
