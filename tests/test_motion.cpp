@@ -15,6 +15,7 @@
 #include "motion/rigid_motion.hpp"
 #include "motion/spring_analogy.hpp"
 #include "time/dual_time.hpp"
+#include "time/lu_sgs.hpp"
 #include "time/runge_kutta.hpp"
 #include "dynamics/limit_cycle.hpp"
 #include "dynamics/pitch.hpp"
@@ -146,6 +147,30 @@ TEST(Motion, DualTimeKeepsTheFreeStreamOnADeformingMeshOnlyWithTheGcl) {
 // A smooth density disturbance convected by the Mach 4 stream on a deforming box: one dual-time
 // step of 0.1 with 10 pseudo-time iterations. LU-SGS at CFL 100 brings the unsteady residual down
 // more than 2.5 orders (3.1), two orders further than the four-stage scheme at CFL 0.8 (0.6).
+// A NaN in one cell's residual spreads through both sweeps to the cells before it; the error
+// names the cell where it began, not the lowest one it reached.
+TEST(Motion, LuSgsNamesTheCellWhereANonFiniteResidualBegan) {
+  const mesh::TetMesh m = box(4, 0.0);
+  flow::Residual residual(m, uniform_stream());
+  timestep::LuSgs lu(residual);
+  std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+  std::vector<flow::State> r(q.size(), flow::State{}), dq(q.size());
+  const mesh::Index origin = m.n_cells() / 2;
+  r[origin][0] = NAN;
+  lu.solve(q, r, {}, m.volume, 0.0, 10.0, dq);
+  ASSERT_FALSE(std::isfinite(dq[0][0]));  // it reached cell 0
+  try {
+    lu.apply(q, dq, 0, nullptr);
+    FAIL() << "no error";
+  } catch (const timestep::NonPhysicalState& e) {
+    EXPECT_EQ(e.cell, origin);
+    EXPECT_NE(std::string(e.what()).find("cell " + std::to_string(origin) + " at"), std::string::npos) << e.what();
+  }
+  r[origin][0] = 0.0;  // negative control: all finite, no error
+  lu.solve(q, r, {}, m.volume, 0.0, 10.0, dq);
+  EXPECT_NO_THROW(lu.apply(q, dq, 0, nullptr));
+}
+
 TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
   auto drop = [](timestep::InnerSolver solver, double cfl, int threads, std::vector<flow::State>& q) {
     mesh::TetMesh m = box(6, 0.3);

@@ -62,6 +62,14 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
     }
     return acc;
   };
+  mesh::Index first_nonfinite = nc;  // where a NaN would enter the sweeps (apply() names it)
+#pragma omp parallel for reduction(min : first_nonfinite) schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c) {
+    bool finite = std::isfinite(diagonal_[c]);
+    for (double v : r_star[c]) finite = finite && std::isfinite(v);
+    if (!finite) first_nonfinite = std::min(first_nonfinite, c);
+  }
+  nonfinite_cell_ = first_nonfinite < nc ? first_nonfinite : -1;
   for (mesh::Index i = 0; i < nc; ++i) {  // forward: the lower neighbours are done
     const flow::State acc = off_diagonal(i, [i](mesh::Index j) { return j < i; });
     for (int k = 0; k < 5; ++k) dq[i][k] = (-r_star[i][k] - acc[k]) / diagonal_[i];
@@ -123,12 +131,16 @@ void LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
       if (troubled_flag_[c]) troubled_.push_back(c);
     return;
   }
-  const auto& x = residual_.mesh().cell_centroid[bad];
+  const mesh::Index origin = nonfinite_cell_ >= 0 ? nonfinite_cell_ : bad;
+  const auto& x = residual_.mesh().cell_centroid[origin];
   std::ostringstream e;
-  e << "non-physical LU-SGS update in cell " << bad << " at (" << x.x() << ", " << x.y() << ", " << x.z()
-    << "), step " << step_index + 1 << ": density " << q[bad][0] << ", pressure " << gas.pressure(q[bad])
-    << ", update of density " << dq[bad][0];
-  throw NonPhysicalState(e.str(), bad);
+  e << "non-physical LU-SGS update in cell " << origin << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+    << "), step " << step_index + 1 << ": density " << q[origin][0] << ", pressure " << gas.pressure(q[origin]);
+  if (origin != bad)
+    e << "; its residual is not finite (the sweeps carried it to other cells, down to cell " << bad << ")";
+  else
+    e << ", update of density " << dq[bad][0];
+  throw NonPhysicalState(e.str(), origin);
 }
 
 }  // namespace ft::timestep

@@ -48,7 +48,9 @@ class LuSgs {
   // its density and pressure are positive (at most 10 times); where that fails,
   // vacuum_fix(q_i, q_i + dq_i) may make the full update admissible (true if it did), and
   // otherwise the cell keeps its state this iteration. Throws NonPhysicalState (q unchanged)
-  // naming the first cell whose update is not finite.
+  // where an update is not finite, naming the cell where it began: the first cell whose R* or
+  // diagonal the last solve() found not finite (the sweeps carry its NaN to its neighbours and on
+  // to cell 0), else the first cell whose update is not finite.
   using VacuumFix = std::function<bool(const flow::State& before, flow::State& after)>;
   void apply(std::vector<flow::State>& q, const std::vector<flow::State>& dq, long step_index,
              const VacuumFix& vacuum_fix);
@@ -70,6 +72,7 @@ class LuSgs {
   std::vector<flow::State> fixed_;  // apply(): a vacuum cell's fixed state
   std::vector<char> troubled_flag_;  // apply(): per cell, whether it is one of troubled_cells()
   std::vector<mesh::Index> troubled_;
+  mesh::Index nonfinite_cell_ = -1;  // solve(): the first cell with a non-finite R* or diagonal
 };
 
 }  // namespace ft::timestep
