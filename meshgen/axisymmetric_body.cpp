@@ -188,6 +188,15 @@ double AxisymmetricBody::signed_distance(const Vec3& p) const {
   return sign_at(n, q) * n.dist;
 }
 
+double AxisymmetricBody::smallest_curvature_radius(const Vec3& p) const {
+  const Nearest n = nearest(meridional(p));
+  const ProfileSegment& s = segs_[n.seg];
+  double kappa = s.kind == ProfileSegment::Kind::Arc ? 1.0 / s.radius : 0.0;
+  const double r = s.point(n.t).y(), n_r = std::abs(s.outward_normal(n.t).y());
+  if (r > 1e-9) kappa = std::max(kappa, n_r / r);
+  return kappa > 0 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
+}
+
 namespace {
 // Lift a meridional vector (x, r) at the azimuth of p back to 3-D.
 Vec3 lift(const Vec2& v, const Vec3& p) {

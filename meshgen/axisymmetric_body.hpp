@@ -65,6 +65,10 @@ class AxisymmetricBody {
   Vec3 outward_normal(const Vec3& p) const;
   // Closest surface point to p.
   Vec3 closest_point(const Vec3& p) const;
+  // The smallest principal radius of curvature of the surface at the point closest to p: the
+  // meridian's (an arc's radius; a line's is infinite) or the parallel's (r / |n_r|, the distance
+  // to the axis along the normal). Infinite where the surface is flat.
+  double smallest_curvature_radius(const Vec3& p) const;
 
   // The part of the body in front of the plane x = x_cut, closed by the disc there: the profile up
   // to where it first crosses the plane, then down the plane to the axis. Features behind the

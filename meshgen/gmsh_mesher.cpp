@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <set>
 
 #include "case_geometry.hpp"
@@ -24,23 +23,6 @@ std::string last_gmsh_error() {
   std::string last;
   gmsh::logger::getLastError(last);
   return last;
-}
-
-// The smallest principal radius of curvature of the body's surface at the point nearest to p:
-// the meridian's (an arc's radius; a line's is infinite) or the parallel's (r / n_r, the
-// distance to the axis along the normal). Infinite where the surface is flat.
-double smallest_curvature_radius(const geom::AxisymmetricBody& body, const Eigen::Vector3d& p) {
-  const Vec2 q = geom::meridional(p);
-  const ProfileSegment* best = nullptr;
-  double best_d = std::numeric_limits<double>::infinity(), best_t = 0;
-  for (const ProfileSegment& s : body.segments()) {
-    const double t = s.closest(q), d = (q - s.point(t)).norm();
-    if (d < best_d) best_d = d, best = &s, best_t = t;
-  }
-  double kappa = best->kind == ProfileSegment::Kind::Arc ? 1.0 / best->radius : 0.0;
-  const double r = best->point(best_t).y(), n_r = std::abs(best->outward_normal(best_t).y());
-  if (r > 1e-9) kappa = std::max(kappa, n_r / r);
-  return kappa > 0 ? 1.0 / kappa : std::numeric_limits<double>::infinity();
 }
 
 // The profile, front to back along the axis, then back along the axis to its start: a closed
@@ -132,7 +114,7 @@ mesh::RawMesh mesh_fluid_domain_gmsh(const geom::AxisymmetricBody& body, const M
         double h = sizing.at(p, d);
         if ((dim == 2 && farfield.count(tag)) || (p - c).norm() > R - 1e-9)
           h = std::min(h, sizing.scale * sizing.farfield_facet_size);
-        const double rho = smallest_curvature_radius(body, p);
+        const double rho = body.smallest_curvature_radius(p);
         if (std::isfinite(rho)) h = std::min(h, std::sqrt(8 * rho * tolerance) + sizing.growth * d);
         return kEdgeOverBound * h;
       });
@@ -144,13 +126,13 @@ mesh::RawMesh mesh_fluid_domain_gmsh(const geom::AxisymmetricBody& body, const M
       gmsh::option::setNumber("Mesh.Algorithm3D", 1);    // Delaunay volume
       gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
       gmsh::option::setNumber("Mesh.Binary", 1);
-      // Optimise every tetrahedron of quality (Gmsh's gamma) below 0.6, not 0.3 (the default):
-      // on the capsule the worst dihedral angle rises from about 5 to about 9 deg.
+      // Optimise every tetrahedron of quality (Gmsh's gamma) below 0.6, not only those below 0.3
+      // (the default): the default leaves slivers beside the body that the optimiser can lift.
       gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.6);
       const auto t0 = clock::now();
       gmsh::model::mesh::generate(3);
       const auto t1 = clock::now();
-      gmsh::model::mesh::optimize("", false, 2);  // Gmsh's tetrahedron optimiser, two passes  // Gmsh's tetrahedron optimiser, two passes
+      gmsh::model::mesh::optimize("", false, 2);  // Gmsh's tetrahedron optimiser, two passes
       const auto t2 = clock::now();
       gmsh::write(msh_path);
       t.refine_seconds = seconds(t0, t1);

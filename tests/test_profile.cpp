@@ -203,3 +203,18 @@ TEST(Capsule, RejectsImpossibleParameters) {
   p.cone_length = 5.0;      // the cone would cross the axis
   EXPECT_THROW(make_capsule(p), std::invalid_argument);
 }
+
+// The curvature radius the Gmsh mesher's surface tolerance uses: the sphere's radius everywhere;
+// the heat shield's near the apex; the shoulder torus's tube on the shoulder; none smaller than
+// the tube anywhere on the capsule.
+TEST(Capsule, SmallestCurvatureRadiusIsTheSurfaces) {
+  EXPECT_NEAR(make_sphere(0.7).smallest_curvature_radius({0.3, 0.2, 0.5}), 0.7, 1e-12);
+  const CapsuleParams p;
+  const AxisymmetricBody body = make_capsule(p);
+  EXPECT_NEAR(body.smallest_curvature_radius({0.01, 0.1, 0.0}), p.nose_radius, 1e-9);
+  const auto arc = capsule_shoulder(p);
+  const Vec2 mid = arc.point(0.5);
+  EXPECT_NEAR(body.smallest_curvature_radius({mid.x(), 0.0, mid.y() + 0.01}), p.shoulder_radius, 1e-9);
+  for (double x = 0.0; x <= body.x_max(); x += 0.01)
+    EXPECT_GE(body.smallest_curvature_radius({x, 0.3, 0.0}), p.shoulder_radius - 1e-12) << "x = " << x;
+}
