@@ -15,6 +15,7 @@
 #include "io/checkpoint.hpp"
 #include "io/input_file.hpp"
 #include "mesh/raw_mesh.hpp"
+#include "adapt.hpp"
 #include "bench.hpp"
 #include "mesh_step.hpp"
 #include "output_folder.hpp"
@@ -218,7 +219,7 @@ int main(int argc, char** argv) {
   verify->add_option("--level", verify_opt.level, "Mesh level (default: the one the threshold refers to)")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
-  verify->add_option("--studies", verify_opt.studies, "mesh-families: the mesh-study folders to compare (two or more)");
+  verify->add_option("--studies", verify_opt.studies, "mesh-families: the mesh-study folders to compare (two or more); adaptation: the uniform mesh study's and the adapted mesh's");
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
   std::string study_path, study_out;
@@ -256,6 +257,33 @@ int main(int argc, char** argv) {
                     "deformed by the case's spring model; the stream stays at alpha_0) or rigid (the whole mesh)")
       ->check(CLI::IsMember({"stream", "springs", "rigid"}));
 
+  ft::app::AdaptArgs adapt_args;
+  bool adapt_json = false;
+  auto* adapt = app.add_subcommand("adapt", "Adapt a mesh to converged steady flows: a Hessian-based size field, "
+                                            "the adapted case and its mesh");
+  adapt->add_option("runs", adapt_args.runs, "Folders of steady runs on one mesh (e.g. the angles of a static trim)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  adapt->add_option("--cells", adapt_args.cells, "Cells the adapted mesh should have")->required()->check(CLI::PositiveNumber);
+  adapt->add_option("--out", adapt_args.out, "Folder for size_field.bin, case.json, mesh/ and adapt.json")->required();
+  adapt->add_option("--variable", adapt_args.variable, "The scalar whose interpolation error is equidistributed")
+      ->check(CLI::IsMember({"mach", "density", "pressure"}))
+      ->capture_default_str();
+  adapt->add_option("--norm", adapt_args.error_norm, "p of the L^p norm of that error (0: L^infinity)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  adapt->add_option("--min-size", adapt_args.min_size, "Smallest size bound [D] (default: a quarter of the mesh's smallest)")
+      ->check(CLI::PositiveNumber);
+  adapt->add_option("--max-size", adapt_args.max_size, "Largest size bound [D] (default: the mesh's largest)")
+      ->check(CLI::PositiveNumber);
+  adapt->add_option("--gradation", adapt_args.gradation,
+                    "Largest growth of the size per unit length along an edge (default: the case's mesh.growth)")
+      ->check(CLI::PositiveNumber);
+  adapt->add_flag("--coarsen", adapt_args.coarsen,
+                  "Let the field coarsen the mesh where the flow is smooth (default: sizes at most the "
+                  "background's, which the flow refines)");
+  adapt->add_flag("--json", adapt_json, "End stdout with one line of JSON: the figures");
+
   std::string bench_level = "medium";
   int bench_threads = 2, bench_repeats = 40;
   bool bench_json = false;
@@ -290,6 +318,11 @@ int main(int argc, char** argv) {
       // 0: every run met the criterion, or (a study of short runs, "max_steps") none failed
       const bool short_runs_ok = result.contains("max_steps") && result["runs_failed"] == 0;
       return result["status"] == "interrupted" ? 4 : result["status"] == "complete" || short_runs_ok ? 0 : 1;
+    }
+    if (*adapt) {
+      const auto result = ft::app::run_adapt(adapt_args);
+      if (adapt_json) std::cout << result.dump() << "\n";
+      return 0;
     }
     if (*bench) {
       const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);

@@ -18,8 +18,8 @@ using json = nlohmann::ordered_json;
 }  // namespace
 
 std::vector<StudyVariant> study_variants(const std::string& path, const json& st) {
-  if (!st.contains("variants") || !st["variants"].is_array() || st["variants"].size() < 2)
-    bad(path, "at least two variants are required for kind \"variants\", each {\"name\": ..., \"overrides\": {case keys}}");
+  if (!st.contains("variants") || !st["variants"].is_array() || st["variants"].empty())
+    bad(path, "at least one variant is required for kind \"variants\", each {\"name\": ..., \"overrides\": {case keys}}");
   if (st["variants"].size() > 50) bad(path, "at most 50 variants");
   std::vector<StudyVariant> out;
   std::set<std::string> names;

@@ -1,5 +1,12 @@
 # Geometry of the bodies (no CGAL): profiles, exact distance, areas and volumes.
-add_library(ft_geometry axisymmetric_body.cpp shapes.cpp sizing.cpp bow_shock.cpp case_geometry.cpp)
+add_library(ft_geometry axisymmetric_body.cpp shapes.cpp sizing.cpp size_field.cpp adaptation.cpp bow_shock.cpp
+            case_geometry.cpp)
+# nanoflann (Debian libnanoflann-dev, header only): the size field's k-d tree.
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)
+if(NOT NANOFLANN_INCLUDE_DIR)
+  message(FATAL_ERROR "nanoflann.hpp not found: install libnanoflann-dev (make deps)")
+endif()
+target_include_directories(ft_geometry PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_include_directories(ft_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ft_geometry PUBLIC ft_core)
 

@@ -64,6 +64,13 @@ MesherOptions mesher_options_from_case(const io::Case& c) {
   o.sizing.refine_centre = c.mesh.refine_centre;
   o.sizing.refine_radius = c.mesh.refine_radius;
   o.sizing.refine_size = c.mesh.refine_size;
+  if (!c.mesh.size_field.empty()) {
+    try {
+      o.sizing.field = std::make_shared<const SizeField>(SizeField::read(c.mesh.size_field));
+    } catch (const std::exception& e) {
+      throw io::CaseError(c.source + ": key \"mesh.size_field\": " + e.what());
+    }
+  }
   if (const auto arc = shoulder_arc(c); arc && c.mesh.shoulder_edges > 0) {
     // shoulder_edges edges along the arc at scale 1: a Mesh_3 bound kEdgeOverBound times shorter.
     RefinementZone z;

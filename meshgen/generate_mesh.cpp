@@ -36,7 +36,13 @@ mesh::RawMesh run_generator(const io::Case& c, const std::string& msh_path, Mesh
 mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings, const std::string& msh_out) {
   const char* cache = std::getenv("FREETRIM_MESH_CACHE");
   if (cache == nullptr || *cache == '\0') return run_generator(c, msh_out, timings);
-  const std::string key = nlohmann::ordered_json{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}}.dump();
+  nlohmann::ordered_json keys{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}};
+  if (!c.mesh.size_field.empty()) {  // the field's content, not only its name
+    std::ifstream field(c.mesh.size_field, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(field)), std::istreambuf_iterator<char>());
+    keys["size_field_content"] = std::hash<std::string>{}(bytes);
+  }
+  const std::string key = keys.dump();
   std::ostringstream stem;
   stem << cache << "/mesh_" << std::hex << std::hash<std::string>{}(key);
   const std::string ftm = stem.str() + ".ftm", sidecar = stem.str() + ".json", msh = stem.str() + ".msh";

@@ -20,13 +20,15 @@ double Sizing::at_distance(double d) const {
 }
 
 double Sizing::at(const Eigen::Vector3d& p, double d) const {
+  if (field && !field->refine_only()) return field->at(p);
   double h = at_distance(d);
   if (refine_radius > 0 && (p - refine_centre).norm() < refine_radius) h = std::min(h, scale * refine_size);
   return std::min(h, zones_at(p));
 }
 
 double Sizing::zones_at(const Eigen::Vector3d& p) const {
-  double h = std::numeric_limits<double>::infinity();
+  double h = field ? field->at(p) : std::numeric_limits<double>::infinity();
+  if (field && !field->refine_only()) return h;
   for (const RefinementZone& z : zones) h = std::min(h, scale * (z.size + z.growth * z.distance(p)));
   return h;
 }

@@ -7,11 +7,17 @@
 // h <= scale * (size + growth * d_zone(p)). Sizes are CGAL Mesh_3's bounds: the radius of a
 // facet's surface Delaunay ball and of a cell's circumsphere (edges come out about 1.5 times
 // longer).
+// With a size field (mesh.size_field, from `freetrim adapt`) h(p) is the smaller of the field
+// and the above (a field that refines), or the field alone, at every scale and in place of the
+// zones (a field that replaces); the surface tolerance and the far-field facet size still come
+// from the keys.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "axisymmetric_body.hpp"
+#include "size_field.hpp"
 
 namespace ft::meshgen {
 
@@ -34,9 +40,10 @@ struct Sizing {
   double farfield_facet_size = 0.3;   // facet size bound on the far-field sphere at scale 1
   double surface_tolerance = 0.0015;  // facet-to-body distance at scale 1 (scales with scale^2)
   double scale = 1.0;
+  std::shared_ptr<const SizeField> field;  // null: the geometric sizes above
   double at_distance(double d) const;                   // the body's own bound, d from the body
   double at(const Eigen::Vector3d& p, double d) const;  // at point p, distance d from the body
-  double zones_at(const Eigen::Vector3d& p) const;      // the zones' bound alone (infinite: none)
+  double zones_at(const Eigen::Vector3d& p) const;      // the zones' (or field's) bound alone (infinite: none)
 };
 
 }  // namespace ft::meshgen

@@ -2,6 +2,7 @@ include(GoogleTest)
 add_executable(unit_tests
   test_profile.cpp
   test_sizing.cpp
+  test_adaptation.cpp
   test_motion.cpp
   test_case_file.cpp
   test_tet_mesh.cpp
@@ -12,6 +13,7 @@ add_executable(unit_tests
   test_grid_convergence.cpp
   test_study_verdict.cpp
   test_mesh_families.cpp
+  test_adaptation_check.cpp
   test_variant_study.cpp
   test_mesh_study.cpp
   test_sweep_angles.cpp

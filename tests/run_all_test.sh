@@ -28,7 +28,7 @@ exit 0
 EOF
 chmod +x "$mock"
 fail() { echo "FAILED: $*" >&2; exit 1; }
-steps_run() { grep -c -E '^(verify|bench|sweep|study) ' "$calls" || true; }
+steps_run() { grep -c -E '^(verify|bench|sweep|study|adapt) ' "$calls" || true; }
 call() { : >"$calls"; "$src/verify/run_all.sh" "$mock" "$out" "$@" >"$work/run.log" 2>&1 || fail "run_all.sh $* exited $? (see below)"$'\n'"$(tail -20 "$work/run.log")"; }
 profile() { python3 -c "import json,sys; print(json.load(open('$out/profile.json'))['$1'])"; }
 

@@ -27,13 +27,14 @@ void add_runs(json& runs, const std::string& variant, double trim, const std::st
 }
 }  // namespace
 
-TEST(VariantStudy, VariantsAreNamedOverridesAndAtLeastTwo) {
+TEST(VariantStudy, VariantsAreNamedOverridesAndAtLeastOne) {
   const json st = {{"variants", {{{"name", "base"}}, {{"name", "sw"}, {"overrides", {{"flow", {{"flux", "steger_warming"}}}}}}}}};
   const auto v = study_variants("s.json", st);
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0].overrides, json::object());
   EXPECT_EQ(v[1].overrides["flow"]["flux"], "steger_warming");
-  EXPECT_NE(error_of({{"variants", {{{"name", "a"}}}}}).find("at least two"), std::string::npos);
+  EXPECT_EQ(study_variants("s.json", {{"variants", {{{"name", "adapted"}}}}}).size(), 1u);  // one static trim
+  EXPECT_NE(error_of({{"variants", json::array()}}).find("at least one"), std::string::npos);
   EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "a"}}}}}).find("appears twice"), std::string::npos);
   EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "b"}, {"flow", 1}}}}}).find("not \"flow\""), std::string::npos);
   EXPECT_NE(error_of({{"variants", {{{"name", "a"}}, {{"name", "../b"}}}}}).find("plain file name"), std::string::npos);

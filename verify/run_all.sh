@@ -116,7 +116,7 @@ if [ "$profile" = full ]; then
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
 meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, steady flows to 10 orders from 15 to 30 deg \
 (coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
-shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, the static trim under seven discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
+shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, a mesh adapted to the first level's flows against the finest level's trim, the static trim under seven discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
   step mms               "$exe" verify mms --json
   step freestream_fixed  "$exe" verify freestream-fixed --json
@@ -146,6 +146,12 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   # families' extrapolated trims agree within their GCIs.
   step mesh_gmsh         "$exe" study cases/study_mesh_gmsh.json --out "$out/mesh_gmsh" --parallel 2 --json
   step mesh_families     "$exe" verify mesh-families --studies "$out/mesh_resolved" "$out/mesh_gmsh" --json
+  # A mesh adapted to the first shoulder-resolved level's three flows (at most half the cells of the
+  # third level), its static trim, and whether that reaches the finest uniform level's trim.
+  r1="$out/mesh_resolved/steady_machine_level_r1_alpha"
+  step adapt             "$exe" adapt "${r1}23" "${r1}24.5" "${r1}26" --cells 350000 --out "$out/adapt" --json
+  step adapt_trim        "$exe" study "$out/adapt/study.json" --out "$out/adapt_trim" --parallel 2 --json
+  step adaptation        "$exe" verify adaptation --studies "$out/mesh_resolved" "$out/adapt_trim" --json
   # The trim under each discretisation choice on one mesh: the uncertainty table's rows.
   step discretisation    "$exe" study cases/study_discretisation.json --out "$out/discretisation" --parallel 2 --json
   # Eight members of about equal length: two at a time on one thread each (the same bits as on

@@ -35,7 +35,7 @@ PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::
   return out;
 }
 
-std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness", "mesh-families"}; }
+std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness", "mesh-families", "adaptation"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
@@ -51,6 +51,7 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "frame-invariance") return frame_invariance(opt);
   if (name == "uniqueness") return uniqueness(opt);
   if (name == "mesh-families") return mesh_families(opt);
+  if (name == "adaptation") return adaptation(opt);
   std::string known;
   for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown verification '" + name + "' (known: " + known + ")");

@@ -13,7 +13,7 @@ struct Options {
   std::string level;   // mesh level ("" = the verification's default)
   long steps = 0;      // time steps / iterations (0 = the verification's default)
   std::string out_dir = "reports/verify";
-  std::vector<std::string> studies;  // mesh-families: the mesh-study folders to compare
+  std::vector<std::string> studies;  // mesh-families: the mesh-study folders to compare; adaptation: uniform, adapted
 };
 
 std::vector<std::string> names();
@@ -51,5 +51,7 @@ nlohmann::ordered_json frame_invariance(const Options& opt);
 nlohmann::ordered_json uniqueness(const Options& opt);
 // The extrapolated trims of two or more mesh studies (opt.studies) agree within their GCIs.
 nlohmann::ordered_json mesh_families(const Options& opt);
+// An adapted mesh's static trim against the finest uniform level's (--studies UNIFORM ADAPTED).
+nlohmann::ordered_json adaptation(const Options& opt);
 
 }  // namespace ft::verify

@@ -45,7 +45,7 @@ json check_of(const std::string& log, const json& j) {
         {at(at(j, "body_axes"), "cm_difference"), at(at(j, "body_axes"), "field_difference"),
          at(at(j, "components"), "cm_difference"), at(at(j, "components"), "field_difference")});
   else if (n == "uniqueness") set("Cm from four starts within 1e-8", at(j, "cm_spread"));
-  else if (n == "mesh-families") set(j.value("threshold", "-"), at(j, "measured"));
+  else if (n == "mesh-families" || n == "adaptation") set(j.value("threshold", "-"), at(j, "measured"));
   else if (j.contains("study")) {  // the study states its criterion and verdict (app/study_verdict.hpp)
     c["passed"] = at(j, "passed") == true;
     set(at(j, "criterion").is_string() ? j["criterion"].get<std::string>() : "a study.json with its verdict",

@@ -154,6 +154,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.mesh.generator = m["generator"];
   c.mesh.size_scale = m["size_scale"];
   c.mesh.file = m["file"].is_null() ? "" : m["file"].get<std::string>();
+  c.mesh.size_field = m["size_field"].is_null() ? "" : m["size_field"].get<std::string>();
   c.mesh.refine_centre = vec3(m["refine_centre"]);
   c.mesh.refine_radius = m["refine_radius"];
   c.mesh.refine_size = m["refine_size"];
@@ -299,13 +300,15 @@ Case parse_case(const std::string& text, const std::string& source) {
          "flow.limiter \"venkatakrishnan\" and flow.limiter_scope \"cell\" (they are " +
              in_quotes(resolved["flow"]["limiter"].get<std::string>()) + " and " +
              in_quotes(resolved["flow"]["limiter_scope"].get<std::string>()) + ")");
-  // A relative mesh file is relative to the case file's folder.
-  if (resolved["mesh"]["file"].is_string() && source != "<string>") {
-    const std::filesystem::path file = resolved["mesh"]["file"].get<std::string>();
-    if (file.is_relative())
-      resolved["mesh"]["file"] =
-          (std::filesystem::path(source).parent_path() / file).lexically_normal().string();
-  }
+  if (resolved["mesh"]["file"].is_string() && resolved["mesh"]["size_field"].is_string())
+    fail(source, "mesh.size_field", "sizes a generated mesh; mesh.file names a mesh to read");
+  // A relative mesh or size-field file is relative to the case file's folder.
+  for (const char* key : {"file", "size_field"})
+    if (resolved["mesh"][key].is_string() && source != "<string>") {
+      const std::filesystem::path file = resolved["mesh"][key].get<std::string>();
+      if (file.is_relative())
+        resolved["mesh"][key] = (std::filesystem::path(source).parent_path() / file).lexically_normal().string();
+    }
   if (resolved["output"]["dir"].is_null())
     resolved["output"]["dir"] = "reports/runs/" + resolved["name"].get<std::string>();
   return from_resolved(resolved, source);

@@ -29,6 +29,7 @@ struct Case {
     std::string level;
     double size_scale;  // resolved: from the level, or the case's value for level 'custom'
     std::string file;   // empty: generate
+    std::string size_field;  // empty: the size keys (meshgen/size_field.hpp)
     std::string generator;  // cgal | gmsh
     double farfield_radius, wall_size, growth, max_size, farfield_facet_size, surface_tolerance;
     double sliver_bound_deg;

@@ -102,6 +102,10 @@ std::vector<SchemaKey> build() {
              "Mesh level; each level about doubles the cell count of the one before"),
       num("mesh.size_scale", 1.0, 0.05, 20, "Size factor for level 'custom' (named levels set it)"),
       optional_text("mesh.file", "Use this mesh (.ftm, .vtu or Gmsh .msh) instead of meshing"),
+      optional_text("mesh.size_field",
+                    "A size field written by `freetrim adapt` (size_field.bin): the cell sizes come from it "
+                    "instead of the size keys (the surface tolerance and far-field facet size still apply); "
+                    "relative to the case file's folder"),
       choice("mesh.generator", "cgal", {"cgal", "gmsh"},
              "Mesh generator: CGAL Mesh_3, or the Gmsh library (OpenCASCADE geometry, Delaunay "
              "tetrahedra, read back through its .msh file) with the same size keys as edge lengths"),

@@ -1,0 +1,194 @@
+#include "adapt.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+
+#include "adaptation.hpp"
+#include "case_geometry.hpp"
+#include "flow/gas.hpp"
+#include "io/checkpoint.hpp"
+#include "io/json_input.hpp"
+#include "io/native_mesh.hpp"
+#include "io/output_file.hpp"
+#include "mesh_step.hpp"
+#include "output_folder.hpp"
+#include "size_field.hpp"
+
+namespace ft::app {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct SteadyRun {
+  std::string dir;
+  io::Case c;
+  mesh::RawMesh raw;
+  std::vector<flow::State> q;
+  nlohmann::ordered_json steady;  // summary.json's "steady"
+};
+
+SteadyRun read_run(const std::string& dir) {
+  SteadyRun r;
+  r.dir = dir;
+  for (const char* f : {"case.json", "mesh.ftm", "steady_start.bin", "summary.json"})
+    if (!fs::is_regular_file(dir + "/" + f))
+      throw io::CaseError(dir + ": no " + f + " (adapt takes the folders of finished steady runs, "
+                          "dynamics.mode \"fixed\")");
+  r.c = io::load_case(dir + "/case.json");
+  r.raw = io::read_native_mesh(dir + "/mesh.ftm");
+  const nlohmann::ordered_json s = io::read_json_input(dir + "/summary.json", "run summary");
+  if (!s.contains("steady") || !s["steady"].is_object())
+    throw io::CaseError(dir + "/summary.json: no \"steady\" section (not a steady run)");
+  r.steady = s["steady"];
+  io::CheckpointReader in(dir + "/steady_start.bin");
+  std::string fingerprint;
+  in.get("start.fingerprint", fingerprint);
+  in.get("start.q", r.q, long(r.raw.tets.size()));
+  return r;
+}
+
+double scalar(const std::string& variable, const flow::Gas& gas, const flow::State& q) {
+  const flow::Primitive w = gas.primitive(q);
+  if (variable == "density") return w.rho;
+  if (variable == "pressure") return w.p;
+  return w.u.norm() / gas.sound_speed(w.rho, w.p);
+}
+}  // namespace
+
+nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (a.runs.empty()) throw io::CaseError("adapt: no run folder given");
+  std::vector<SteadyRun> runs;
+  for (const std::string& d : a.runs) runs.push_back(read_run(d));
+  const SteadyRun& first = runs.front();
+  for (const SteadyRun& r : runs)
+    if (r.raw.nodes != first.raw.nodes || r.raw.tets != first.raw.tets)
+      throw io::CaseError(r.dir + ": its mesh is not " + first.dir + "'s (the flows of one adaptation share a mesh)");
+  const mesh::TetMesh m = mesh::TetMesh::build(first.raw, first.dir + "/mesh.ftm", /*renumber=*/false);
+  const flow::Gas gas{first.c.flow.gamma};
+  std::vector<std::vector<double>> fs;
+  std::cout << "adapting " << m.n_cells() << " cells of " << first.dir << " to the " << a.variable << " of";
+  for (const SteadyRun& r : runs) {
+    std::vector<double> f(size_t(m.n_cells()));
+    for (size_t i = 0; i < f.size(); ++i) f[i] = scalar(a.variable, gas, r.q[i]);
+    fs.push_back(std::move(f));
+    const double orders = r.steady.value("residual_drop_orders", std::numeric_limits<double>::quiet_NaN());
+    std::cout << " " << r.steady.value("alpha_deg", 0.0) << " deg (" << orders << " orders)";
+  }
+  std::cout << "\n";
+
+  // The bound the background was meshed with, at each centroid: the generator's cells per bound
+  // volume calibrate the expected count.
+  const meshgen::MesherOptions bg = meshgen::mesher_options_from_case(first.c);
+  const geom::AxisymmetricBody body = meshgen::body_from_case(first.c);
+  std::vector<double> made_with(size_t(m.n_cells()));
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0;
+  for (size_t c = 0; c < made_with.size(); ++c) {
+    const mesh::Vec3& x = m.cell_centroid[c];
+    made_with[c] = bg.sizing.at(x, body.signed_distance(x));
+    smallest = std::min(smallest, made_with[c]), largest = std::max(largest, made_with[c]);
+  }
+  meshgen::AdaptationOptions opt;
+  opt.error_norm = a.error_norm > 0 ? a.error_norm : std::numeric_limits<double>::infinity();
+  opt.min_size = a.min_size > 0 ? a.min_size : 0.25 * smallest;
+  opt.max_size = a.max_size > 0 ? a.max_size : largest;
+  opt.gradation = a.gradation > 0 ? a.gradation : first.c.mesh.growth;
+  opt.coarsen = a.coarsen;
+
+  nlohmann::ordered_json out;
+  out["runs"] = nlohmann::ordered_json::array();
+  for (const SteadyRun& r : runs)
+    out["runs"].push_back({{"dir", fs::absolute(r.dir).lexically_normal().string()},
+                           {"alpha_deg", r.steady.value("alpha_deg", 0.0)},
+                           {"residual_drop_orders", r.steady.value("residual_drop_orders", 0.0)}});
+  out["variable"] = a.variable;
+  out["error_norm"] = std::isinf(opt.error_norm) ? nlohmann::ordered_json("infinity") : nlohmann::ordered_json(opt.error_norm);
+  out["target_cells"] = a.cells;
+  out["min_size"] = opt.min_size;
+  out["max_size"] = opt.max_size;
+  out["gradation"] = opt.gradation;
+  out["coarsen"] = opt.coarsen;
+  out["background_cells"] = m.n_cells();
+  out["attempts"] = nlohmann::ordered_json::array();
+
+  fs::create_directories(a.out);
+  const std::string field_path = fs::absolute(a.out + "/size_field.bin").lexically_normal().string();
+  const std::string case_path = a.out + "/case.json", mesh_dir = a.out + "/mesh";
+  // The adapted case: the first run's, sized by the field.
+  nlohmann::ordered_json cj = first.c.resolved;
+  cj["name"] = first.c.resolved["name"].get<std::string>() + "_adapted";
+  cj["mesh"]["level"] = "custom";
+  cj["mesh"]["size_field"] = field_path;
+  cj["output"]["dir"] = fs::absolute(a.out + "/run").lexically_normal().string();
+  cj["steady"].erase("start_from");
+
+  // The expected count is the generator's cells per bound volume on the background; a generator
+  // meshes another field a little more or less densely (Gmsh's curvature sizing near the body),
+  // so the target is corrected by the count obtained, up to three meshings.
+  double goal = a.cells;
+  for (int attempt = 1;; ++attempt) {
+    opt.target_cells = goal;
+    const meshgen::AdaptedSizes sizes = meshgen::hessian_sizes(m, fs, made_with, opt);
+    double body_min = std::numeric_limits<double>::infinity(), body_max = 0;
+    for (size_t f = size_t(m.n_interior_faces); f < size_t(m.n_faces()); ++f)
+      if (m.boundary_tag[f - size_t(m.n_interior_faces)] == mesh::kBody)
+        for (mesh::Index n : m.face_nodes[f])
+          body_min = std::min(body_min, sizes.node_size[size_t(n)]), body_max = std::max(body_max, sizes.node_size[size_t(n)]);
+    nlohmann::ordered_json made{{"goal_cells", goal},
+                                {"expected_cells", sizes.expected_cells},
+                                {"calibration", sizes.calibration},
+                                {"nodes_at_min_size", sizes.nodes_at_min},
+                                {"nodes_at_cap", sizes.nodes_at_max},
+                                {"nodes_graded", sizes.nodes_graded},
+                                {"body_size_min", body_min},
+                                {"body_size_max", body_max}};
+    nlohmann::ordered_json provenance = out;
+    provenance.erase("attempts");
+    provenance["field"] = made;
+    meshgen::SizeField(m.to_raw(), sizes.node_size, !opt.coarsen, provenance.dump(), field_path).write(field_path);
+    io::write_file_atomic(case_path, cj.dump(2) + "\n");
+    const io::Case adapted = io::load_case(case_path);
+    std::cout << "size field " << attempt << ": expected " << std::lround(sizes.expected_cells) << " cells (goal "
+              << std::lround(goal) << "), sizes " << opt.min_size << " .. " << opt.max_size << " D (on the body "
+              << body_min << " .. " << body_max << "), " << sizes.nodes_at_min << " nodes at the smallest, "
+              << sizes.nodes_at_max << " at the cap, " << sizes.nodes_graded << " graded\n";
+    const MeshStep step = run_mesh_step(adapted, mesh_dir, true,
+                                        [&] { prepare_output_folder(mesh_dir, adapted.resolved, false); });
+    const double cells = step.summary["cells"].get<double>();
+    made["cells"] = cells;
+    made["min_dihedral_deg"] = step.summary["min_dihedral_deg"];
+    out["attempts"].push_back(made);
+    if (std::abs(cells / a.cells - 1) <= 0.05 || attempt == 3) {
+      out["size_field"] = field_path;
+      out["case"] = case_path;
+      out["mesh"] = step.summary;
+      out["cells"] = cells;
+      break;
+    }
+    goal *= a.cells / cells;
+  }
+  // The static trim on the adapted mesh at the runs' angles: a one-variant study.
+  std::vector<double> angles;
+  for (const SteadyRun& r : runs) angles.push_back(r.steady.value("alpha_deg", 0.0));
+  std::sort(angles.begin(), angles.end());
+  const nlohmann::ordered_json study{{"name", cj["name"]},
+                                     {"kind", "variants"},
+                                     {"base_case", fs::absolute(case_path).lexically_normal().string()},
+                                     {"static_angles_deg", angles},
+                                     {"variants", {{{"name", "adapted"}}}},
+                                     {"parallel", 2}};
+  io::write_file_atomic(a.out + "/study.json", study.dump(2) + "\n");
+  out["study"] = a.out + "/study.json";
+  out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::write_file_atomic(a.out + "/adapt.json", out.dump(2) + "\n");
+  std::cout << "adapted mesh: " << out["cells"] << " cells (target " << a.cells << "), worst dihedral "
+            << out["mesh"]["min_dihedral_deg"] << " deg; case " << case_path << "; its static trim: freetrim study "
+            << a.out << "/study.json\n";
+  return out;
+}
+
+}  // namespace ft::app

@@ -1,0 +1,142 @@
+// Solution-adaptive sizing (meshgen/adaptation.hpp) and the size field the mesher follows
+// (meshgen/size_field.hpp), on box meshes: interpolation, file round trip, the recovered
+// Hessian, the target count, the bounds and the grading; and the case key's errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "adaptation.hpp"
+#include "case_geometry.hpp"
+#include "io/case_file.hpp"
+#include "mesh/box_mesh.hpp"
+#include "size_field.hpp"
+
+using namespace ft;
+
+namespace {
+mesh::RawMesh box(int n, double perturbation) {
+  mesh::BoxMeshSpec s;
+  s.nx = s.ny = s.nz = n;
+  s.perturbation = perturbation;
+  return mesh::box_mesh(s);
+}
+double linear(const mesh::Vec3& x) { return 0.1 + 0.2 * x.x() + 0.3 * x.y() + 0.1 * x.z(); }
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("freetrim_test_" + name)).string();
+}
+}  // namespace
+
+TEST(SizeField, InterpolatesALinearFieldExactlyAndReadsBackTheSame) {
+  const mesh::RawMesh raw = box(6, 0.3);
+  std::vector<double> h;
+  for (const auto& x : raw.nodes) h.push_back(linear(x));
+  const meshgen::SizeField field(raw, h, true, "{}", "box");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<mesh::Vec3> points;
+  for (int i = 0; i < 200; ++i) points.emplace_back(u(rng), u(rng), u(rng));
+  for (const auto& p : points) EXPECT_NEAR(field.at(p), linear(p), 1e-12) << p.transpose();
+  // Outside the domain: the value at a point of the boundary cell the walk stopped in, within
+  // the field's range there (not extrapolated).
+  const double outside = field.at({1.3, 0.5, 0.5});
+  EXPECT_GE(outside, linear({1, 0, 0}) - 1e-12);
+  EXPECT_LE(outside, linear({1, 1, 1}) + 1e-12);
+
+  const std::string path = temp_path("size_field.bin");
+  field.write(path);
+  const meshgen::SizeField back = meshgen::SizeField::read(path);
+  EXPECT_TRUE(back.refine_only());
+  for (const auto& p : points) EXPECT_EQ(back.at(p), field.at(p));
+  // A size that is not positive is refused, naming the node.
+  h[7] = 0.0;
+  try {
+    meshgen::SizeField bad(raw, h, false, "{}", "bad box");
+    FAIL() << "a zero size was accepted";
+  } catch (const mesh::MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad box: node 7"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Adaptation, TheRecoveredHessianIsTheCurvatureOfAQuadraticAndZeroForALinearField) {
+  const mesh::TetMesh m = mesh::TetMesh::build(box(12, 0.0), "box", false);
+  std::vector<double> quadratic, lin, made_with(size_t(m.n_cells()), 0.1);
+  for (const auto& c : m.cell_centroid) quadratic.push_back(c.x() * c.x()), lin.push_back(linear(c));
+  meshgen::AdaptationOptions opt;
+  opt.target_cells = 2.0 * m.n_cells();
+  opt.min_size = 1e-3, opt.max_size = 1.0, opt.coarsen = true;
+  const auto q = meshgen::hessian_sizes(m, {quadratic}, made_with, opt);
+  const auto l = meshgen::hessian_sizes(m, {lin}, made_with, opt);
+  int interior = 0;
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+    const auto& x = m.x[size_t(n)];
+    if (x.minCoeff() < 0.25 || x.maxCoeff() > 0.75) continue;  // one-sided near the boundary
+    ++interior;
+    EXPECT_NEAR(q.node_hessian[size_t(n)], 2.0, 1e-9) << x.transpose();
+    EXPECT_LT(l.node_hessian[size_t(n)], 1e-9) << x.transpose();
+  }
+  EXPECT_GT(interior, 100);
+}
+
+TEST(Adaptation, SizesMeetTheTargetCountTheBoundsTheGradingAndTheCap) {
+  const mesh::TetMesh m = mesh::TetMesh::build(box(14, 0.25), "box", false);
+  // A smeared shock at x = 0.5 and the background's bound, coarser towards x = 1.
+  std::vector<double> shock, made_with;
+  for (const auto& c : m.cell_centroid) {
+    shock.push_back(std::tanh((c.x() - 0.5) / 0.05));
+    made_with.push_back(0.05 + 0.05 * c.x());
+  }
+  for (bool coarsen : {true, false}) {
+    meshgen::AdaptationOptions opt;
+    opt.target_cells = 3.0 * m.n_cells();
+    opt.min_size = 0.01, opt.max_size = 0.2, opt.gradation = 0.3, opt.coarsen = coarsen;
+    const auto s = meshgen::hessian_sizes(m, {shock}, made_with, opt);
+    EXPECT_NEAR(s.expected_cells / opt.target_cells, 1.0, 1e-3) << "coarsen " << coarsen;
+    const std::vector<double> cap = meshgen::cell_to_node_average(m, made_with);
+    double at_shock = 1e9, far = 0;
+    for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+      const double h = s.node_size[size_t(n)];
+      EXPECT_GE(h, opt.min_size - 1e-15);
+      EXPECT_LE(h, opt.max_size + 1e-15);
+      if (!coarsen) {
+        EXPECT_LE(h, cap[size_t(n)] + 1e-15);
+      }
+      const double x = m.x[size_t(n)].x();
+      if (std::abs(x - 0.5) < 0.04) at_shock = std::min(at_shock, h);
+      if (x < 0.1) far = std::max(far, h);
+    }
+    // Refined at the shock: against the smooth region's size, or (refining only) the cap there.
+    const double reference = coarsen ? far : 0.05 + 0.05 * 0.5;
+    EXPECT_LT(at_shock, 0.6 * reference) << "the shock is not refined (coarsen " << coarsen << ")";
+    for (const auto& e : m.edges) {
+      const double l = (m.x[size_t(e[0])] - m.x[size_t(e[1])]).norm();
+      const double a = s.node_size[size_t(e[0])], b = s.node_size[size_t(e[1])];
+      // the cap's own grading is the background's (0.05 per unit length here, below 0.3)
+      EXPECT_LE(std::abs(a - b), opt.gradation * l + 1e-12);
+    }
+  }
+}
+
+TEST(Adaptation, TheSizeFieldKeyNamesItselfAndItsFile) {
+  const std::string missing = temp_path("no_such_field.bin");
+  const io::Case c = io::parse_case(R"({"mesh": {"size_field": ")" + missing + R"("}, "flow": {"reference_velocity": "freestream"}})",
+                                    "adapted.json");
+  try {
+    meshgen::mesher_options_from_case(c);
+    FAIL() << "a missing size field was accepted";
+  } catch (const io::CaseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("key \"mesh.size_field\""), std::string::npos) << what;
+    EXPECT_NE(what.find(missing), std::string::npos) << what;
+  }
+  try {
+    io::parse_case(R"({"mesh": {"size_field": "f.bin", "file": "m.ftm"}, "flow": {"reference_velocity": "freestream"}})",
+                   "both.json");
+    FAIL() << "a size field beside a mesh file was accepted";
+  } catch (const io::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh.size_field"), std::string::npos) << e.what();
+  }
+}
