@@ -118,9 +118,11 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   fs::create_directories(a.out);
   const std::string field_path = fs::absolute(a.out + "/size_field.bin").lexically_normal().string();
   const std::string case_path = a.out + "/case.json", mesh_dir = a.out + "/mesh";
-  // The adapted case: the first run's, sized by the field.
+  // The adapted case: the first run's, sized by the field, named after the output folder.
   nlohmann::ordered_json cj = first.c.resolved;
-  cj["name"] = first.c.resolved["name"].get<std::string>() + "_adapted";
+  fs::path out_path = fs::absolute(a.out).lexically_normal();
+  if (out_path.filename().empty()) out_path = out_path.parent_path();  // "dir/"
+  cj["name"] = out_path.filename().string();  // the output folder's name
   cj["mesh"]["level"] = "custom";
   cj["mesh"]["size_field"] = field_path;
   cj["output"]["dir"] = fs::absolute(a.out + "/run").lexically_normal().string();
@@ -179,7 +181,7 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
                                      {"kind", "variants"},
                                      {"base_case", fs::absolute(case_path).lexically_normal().string()},
                                      {"static_angles_deg", angles},
-                                     {"variants", {{{"name", "adapted"}}}},
+                                     {"variants", {{{"name", "static"}}}},
                                      {"parallel", 2}};
   io::write_file_atomic(a.out + "/study.json", study.dump(2) + "\n");
   out["study"] = a.out + "/study.json";

@@ -62,8 +62,10 @@ set_tests_properties(bad_inputs verify_resume PROPERTIES COST 100)
 
 # Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
 # (docs/platform.md), run with DISPLAY unset.
-add_executable(viz_tests test_viz.cpp ${FREETRIM_GLX_SHIM})
-target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_core GTest::gtest_main)
+add_executable(viz_tests test_viz.cpp test_report_uncertainty.cpp ${CMAKE_SOURCE_DIR}/app/report/common.cpp
+               ${CMAKE_SOURCE_DIR}/app/report/uncertainty.cpp ${FREETRIM_GLX_SHIM})
+target_include_directories(viz_tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_core ft_build_info GTest::gtest_main)
 set_target_properties(viz_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(viz_tests PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 

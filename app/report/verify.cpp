@@ -8,6 +8,7 @@
 
 #include "charts.hpp"
 #include "common.hpp"
+#include "uncertainty.hpp"
 
 namespace ft::app::report {
 
@@ -298,6 +299,14 @@ json report_verify(const fs::path& dir) {
   r.answer(a);
   r.heading("Checks");
   r.table({"check", "result", "threshold", "measured"}, rows, 1);
+  const auto trims = uncertainty_rows(dir, free_trims(results));
+  if (!trims.empty()) {
+    r.heading("The trim and its uncertainty");
+    r.paragraph("Every trim this folder measured, against the choice that made it: the mesh studies' levels with "
+                "their extrapolation and band (or why there is none), each discretisation choice's trim and its "
+                "difference from the first, and the free oscillations of the checks.", "subtitle");
+    r.table(uncertainty_columns(), trims);
+  }
   // Each check with its threshold, what it measured, and its plots.
   const auto plots = verify_plots(dir, results);
   r.heading("Each check with its plots");
