@@ -92,6 +92,14 @@ void SizeField::write(const std::string& path) const {
 }
 
 SizeField SizeField::read(const std::string& path) {
+  try {
+    return read_file(path);
+  } catch (const io::CheckpointError& e) {
+    throw io::CheckpointError(std::string("not a size field written by `freetrim adapt`: ") + e.what());
+  }
+}
+
+SizeField SizeField::read_file(const std::string& path) {
   io::CheckpointReader r(path);
   mesh::RawMesh raw;
   std::string provenance;

@@ -38,6 +38,7 @@ class SizeField {
   static SizeField read(const std::string& path);
 
  private:
+  static SizeField read_file(const std::string& path);
   struct Locator;
   mesh::TetMesh mesh_;
   std::vector<double> node_size_;

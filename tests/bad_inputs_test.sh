@@ -174,6 +174,16 @@ kill -TERM $pid; wait $pid  # (a background job of a script ignores SIGINT; SIGT
 bad "--resume after Ctrl-C in the steady start" 2 "nothing to resume" "$exe" run "$work/long.json" --out "$work/int" --resume
 check "Ctrl-C in the steady start: no old summary" test ! -e "$work/int/summary.json"
 
+# Adaptation: a folder that holds no steady run, and a size field that is not one.
+mkdir -p "$work/not_a_run"
+bad "adapt: a folder without a steady run" 2 "no case.json (adapt takes the folders of finished steady runs" \
+  "$exe" adapt "$work/not_a_run" --cells 1000 --out "$work/adapted"
+echo "not a size field" >"$work/field.bin"
+cat >"$work/field.json" <<JSON
+{ "mesh": { "level": "coarse", "size_field": "field.bin" }, "flow": { "reference_velocity": "freestream" } }
+JSON
+bad "size field: not a size-field file" 2 'key "mesh.size_field": .*field.bin' "$exe" mesh "$work/field.json" --out "$work/f"
+
 echo "$passes passed, $fails failed"
 table="# What each bad input gets
 
