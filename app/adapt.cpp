@@ -70,16 +70,20 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
       throw io::CaseError(r.dir + ": its mesh is not " + first.dir + "'s (the flows of one adaptation share a mesh)");
   const mesh::TetMesh m = mesh::TetMesh::build(first.raw, first.dir + "/mesh.ftm", /*renumber=*/false);
   const flow::Gas gas{first.c.flow.gamma};
-  std::vector<std::vector<double>> fs;
+  std::vector<std::vector<double>> scalars;  // per run, per cell
   std::cout << "adapting " << m.n_cells() << " cells of " << first.dir << " to the " << a.variable << " of";
   for (const SteadyRun& r : runs) {
     std::vector<double> f(size_t(m.n_cells()));
     for (size_t i = 0; i < f.size(); ++i) f[i] = scalar(a.variable, gas, r.q[i]);
-    fs.push_back(std::move(f));
+    scalars.push_back(std::move(f));
     const double orders = r.steady.value("residual_drop_orders", std::numeric_limits<double>::quiet_NaN());
     std::cout << " " << r.steady.value("alpha_deg", 0.0) << " deg (" << orders << " orders)";
   }
   std::cout << "\n";
+  for (const SteadyRun& r : runs)  // a Hessian of an unconverged flow is allowed, but said
+    if (r.steady.value("stopped_by", "") == "max_iterations")
+      std::cout << "warning: " << r.dir << " stopped at its iteration limit, not by its criterion: its flow is "
+                << "not converged\n";
 
   // The bound the background was meshed with, at each centroid: the generator's cells per bound
   // volume calibrate the expected count.
@@ -115,17 +119,17 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   out["background_cells"] = m.n_cells();
   out["attempts"] = nlohmann::ordered_json::array();
 
-  fs::create_directories(a.out);
-  const std::string field_path = fs::absolute(a.out + "/size_field.bin").lexically_normal().string();
-  const std::string case_path = a.out + "/case.json", mesh_dir = a.out + "/mesh";
-  // The adapted case: the first run's, sized by the field, named after the output folder.
-  nlohmann::ordered_json cj = first.c.resolved;
   fs::path out_path = fs::absolute(a.out).lexically_normal();
   if (out_path.filename().empty()) out_path = out_path.parent_path();  // "dir/"
-  cj["name"] = out_path.filename().string();  // the output folder's name
+  const std::string dir = out_path.string();
+  fs::create_directories(dir);
+  const std::string field_path = dir + "/size_field.bin", case_path = dir + "/case.json", mesh_dir = dir + "/mesh";
+  // The adapted case: the first run's, sized by the field, named after the output folder.
+  nlohmann::ordered_json cj = first.c.resolved;
+  cj["name"] = out_path.filename().string();
   cj["mesh"]["level"] = "custom";
   cj["mesh"]["size_field"] = field_path;
-  cj["output"]["dir"] = fs::absolute(a.out + "/run").lexically_normal().string();
+  cj["output"]["dir"] = dir + "/run";
   cj["steady"].erase("start_from");
 
   // The expected count is the generator's cells per bound volume on the background; a generator
@@ -134,7 +138,7 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   double goal = a.cells;
   for (int attempt = 1;; ++attempt) {
     opt.target_cells = goal;
-    const meshgen::AdaptedSizes sizes = meshgen::hessian_sizes(m, fs, made_with, opt);
+    const meshgen::AdaptedSizes sizes = meshgen::hessian_sizes(m, scalars, made_with, opt);
     double body_min = std::numeric_limits<double>::infinity(), body_max = 0;
     for (size_t f = size_t(m.n_interior_faces); f < size_t(m.n_faces()); ++f)
       if (m.boundary_tag[f - size_t(m.n_interior_faces)] == mesh::kBody)
@@ -168,7 +172,7 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
       out["size_field"] = field_path;
       out["case"] = case_path;
       out["mesh"] = step.summary;
-      out["cells"] = cells;
+      out["cells"] = std::lround(cells);
       break;
     }
     goal *= a.cells / cells;
@@ -179,17 +183,17 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   std::sort(angles.begin(), angles.end());
   const nlohmann::ordered_json study{{"name", cj["name"]},
                                      {"kind", "variants"},
-                                     {"base_case", fs::absolute(case_path).lexically_normal().string()},
+                                     {"base_case", case_path},
                                      {"static_angles_deg", angles},
                                      {"variants", {{{"name", "static"}}}},
                                      {"parallel", 2}};
-  io::write_file_atomic(a.out + "/study.json", study.dump(2) + "\n");
-  out["study"] = a.out + "/study.json";
+  io::write_file_atomic(dir + "/study.json", study.dump(2) + "\n");
+  out["study"] = dir + "/study.json";
   out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file_atomic(a.out + "/adapt.json", out.dump(2) + "\n");
-  std::cout << "adapted mesh: " << out["cells"] << " cells (target " << a.cells << "), worst dihedral "
+  io::write_file_atomic(dir + "/adapt.json", out.dump(2) + "\n");
+  std::cout << "adapted mesh: " << out["cells"] << " cells (target " << std::lround(a.cells) << "), worst dihedral "
             << out["mesh"]["min_dihedral_deg"] << " deg; case " << case_path << "; its static trim: freetrim study "
-            << a.out << "/study.json\n";
+            << dir << "/study.json\n";
   return out;
 }
 
