@@ -39,6 +39,9 @@ SteadyRun read_run(const std::string& dir) {
       throw io::CaseError(dir + ": no " + f + " (adapt takes the folders of finished steady runs, "
                           "dynamics.mode \"fixed\")");
   r.c = io::load_case(dir + "/case.json");
+  if (!r.c.mesh.file.empty())
+    throw io::CaseError(dir + ": its mesh is the file " + r.c.mesh.file + "; adapt takes runs on a generated mesh "
+                        "(the size bound it was made with calibrates the cell count and caps the sizes)");
   r.raw = io::read_native_mesh(dir + "/mesh.ftm");
   const nlohmann::ordered_json s = io::read_json_input(dir + "/summary.json", "run summary");
   if (!s.contains("steady") || !s["steady"].is_object())

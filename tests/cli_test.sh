@@ -268,5 +268,23 @@ check "steady first-order run" "$exe" run "$work/steady.json" --out "$work/stead
 check "history written" test "$(wc -l <"$work/steady/history.csv")" -ge 15
 check "loads in the summary" grep -q '"cm":' "$work/steady/summary.json"
 
+# Adaptation to a short steady flow on a generated coarse mesh (not converged: said so): the size
+# field, the adapted case, its mesh near the asked-for count, and the static-trim study. Runs on
+# an imported mesh are refused (the bound it was made with is unknown).
+expect_error "adapt: a run on an imported mesh" 2 "adapt takes runs on a generated mesh" \
+  "$exe" adapt "$work/steady" --cells 70000 --out "$work/adapt_file"
+cat >"$work/steady_generated.json" <<JSON
+{ "mesh": { "level": "coarse" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "steady": { "max_iterations": 30 } }
+JSON
+check "steady run on a generated mesh" "$exe" run "$work/steady_generated.json" --out "$work/steady_generated"
+check "adapt" bash -c "'$exe' adapt '$work/steady_generated' --cells 70000 --out '$work/adapt' >'$work/adapt.log' 2>&1"
+check "adapt: unconverged flow said" grep -q "stopped at its iteration limit" "$work/adapt.log"
+check "adapt: outputs" test -s "$work/adapt/size_field.bin" -a -s "$work/adapt/study.json" -a -s "$work/adapt/mesh/mesh.ftm"
+check "adapt: cells within 5 % of the target" python3 -c "
+import json, sys
+a = json.load(open('$work/adapt/adapt.json'))
+sys.exit(0 if abs(a['cells'] / 70000 - 1) <= 0.05 else 1)"
+
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

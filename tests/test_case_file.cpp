@@ -59,6 +59,16 @@ TEST(CaseFile, NamedLevelsSetTheSizeScale) {
                 .find("only used with mesh.level \"custom\""), std::string::npos);
 }
 
+TEST(CaseFile, ARunsEchoOfANamedLevelReadsBackAsTheSameCase) {
+  // The echo holds the level's scale (a double through text); another scale is still an error.
+  const Case coarse = parse_case(R"({"mesh": {"level": "coarse"}, "flow": {"reference_velocity": "sound"}})", "a.json");
+  const Case again = parse_case(coarse.resolved.dump(), "case.json");
+  EXPECT_EQ(again.resolved, coarse.resolved);
+  nlohmann::ordered_json other = coarse.resolved;
+  other["mesh"]["size_scale"] = 1.0;
+  EXPECT_THROW(parse_case(other.dump(), "case.json"), CaseError);
+}
+
 TEST(CaseFile, UnknownKeyIsNamedWithASuggestion) {
   const std::string e = error_of(R"({"flow": {"mahc": 4, "reference_velocity": "freestream"}})");
   EXPECT_NE(e.find("cases/x.json"), std::string::npos) << e;

@@ -276,7 +276,8 @@ Case parse_case(const std::string& text, const std::string& source) {
   }
   const std::string level = resolved["mesh"]["level"];
   if (level != "custom") {
-    if (find_key(in, "mesh.size_scale"))
+    // A run's echoed case.json holds the level's own scale: that reads back; another value is an error.
+    if (const J* given = find_key(in, "mesh.size_scale"); given && *given != J(mesh_level_scale(level)))
       fail(source, "mesh.size_scale", "only used with mesh.level \"custom\" (the level is " +
                                           in_quotes(level) + ")");
     resolved["mesh"]["size_scale"] = mesh_level_scale(level);
