@@ -1,6 +1,7 @@
 // Flux-vector splitting in ALE form (note eq. 3-5, 7): hand-checkable properties.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "flow/flux.hpp"
@@ -121,4 +122,26 @@ TEST(Flux, JacobianTimesChangeIsTheFluxDerivative) {
   const State fp = ale_flux(gas, qp, n, a_t), fm = ale_flux(gas, qm, n, a_t);
   const State jd = ale_flux_jacobian_times(gas, q, n, a_t, dq);
   for (int k = 0; k < 5; ++k) EXPECT_NEAR(jd[k], (fp[k] - fm[k]) / (2 * h), 1e-8) << "component " << k;
+}
+
+// A pressure at the round-off level of the energy is not a physical state: recomputed from the
+// conserved variables it can come out negative and make the flux NaN (a near-vacuum cell beside
+// the capsule's leeward shoulder did, with the note's face-wise minmod).
+TEST(Flux, AStateWhosePressureIsLostToRoundOffIsNotAdmissible) {
+  const Gas& gas = kGas;
+  const Primitive w{0.0268, Vec3(0.96, -0.10, 0.12), 1e-4};
+  State q = gas.conserved(w);
+  EXPECT_TRUE(gas.admissible(q));
+  EXPECT_TRUE(gas.admissible(w.rho, w.p, w.u.squaredNorm()));
+  // The same density and momentum with the internal energy cut to 1e-14 of the total.
+  const double kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+  State thin = q;
+  thin[4] = kinetic * (1 + 1e-14);
+  EXPECT_GT(gas.pressure(thin), 0.0);  // positive, by round-off only
+  EXPECT_FALSE(gas.admissible(thin));
+  EXPECT_FALSE(gas.admissible(w.rho, 1e-17, w.u.squaredNorm()));
+  State with_nan = q;
+  with_nan[2] = std::nan("");
+  EXPECT_FALSE(gas.admissible(with_nan));
+  EXPECT_FALSE(gas.admissible({-1.0, 0, 0, 0, 1.0}));
 }

@@ -37,6 +37,24 @@ struct Gas {
             w.p / (gamma - 1.0) + 0.5 * w.rho * w.u.squaredNorm()};
   }
   double sound_speed(double rho, double p) const { return std::sqrt(gamma * p / rho); }
+
+  // A physical state: positive density and pressure, and an internal energy above
+  // kMinInternalEnergyFraction of the total. A pressure at the round-off level of the energy
+  // (a near vacuum at extreme speed) is lost to cancellation: recomputed from the conserved
+  // variables elsewhere it may come out negative and the sound speed NaN. 1e-12 leaves four
+  // orders above round-off and is reached only beyond a Mach number of about 10^6.
+  static constexpr double kMinInternalEnergyFraction = 1e-12;
+  bool admissible(const State& q) const {
+    if (!(q[0] > 0.0) || !std::isfinite(q[4])) return false;
+    const double internal = q[4] - 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+    return internal > 0.0 && internal > kMinInternalEnergyFraction * q[4];
+  }
+  // The same for primitive values (rho, p and |u|^2).
+  bool admissible(double rho, double p, double u2) const {
+    if (!(rho > 0.0) || !(p > 0.0)) return false;
+    const double internal = p / (gamma - 1.0);
+    return internal > kMinInternalEnergyFraction * (internal + 0.5 * rho * u2);
+  }
 };
 
 // The free stream at angle of attack alpha (body axes, capsule.md): V = |V| (cos a, 0, sin a).

@@ -302,12 +302,16 @@ bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql
     return true;
   }
   const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
+  // A face state must be physical (Gas::admissible: also finite, and a pressure above round-off).
+  auto physical = [this](const PrimitiveArray& w) {
+    return std::isfinite(w[1] + w[2] + w[3]) && config_.gas.admissible(w[0], w[4], w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+  };
   PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);
-  bool ok = wl[0] > 0.0 && wl[4] > 0.0;
+  bool ok = physical(wl);
   PrimitiveArray wr{};
   if (nb >= 0) {
     wr = face_value(nb, neighbour_local_[f], cell_w_[o], f, 1);
-    ok = ok && wr[0] > 0.0 && wr[4] > 0.0;
+    ok = ok && physical(wr);
   }
   if (!ok) {  // keep the face states physical: first order here
     ql = q[o];

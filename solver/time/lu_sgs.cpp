@@ -84,7 +84,7 @@ void LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
                   const VacuumFix& vacuum_fix) {
   const flow::Gas& gas = residual_.config().gas;
   const mesh::Index nc = residual_.mesh().n_cells();
-  auto admissible = [&](const flow::State& t) { return t[0] > 0.0 && gas.pressure(t) > 0.0 && std::isfinite(t[4]); };
+  auto admissible = [&](const flow::State& t) { return gas.admissible(t); };
   mesh::Index bad = nc;
 #pragma omp parallel for reduction(min : bad) schedule(static)
   for (mesh::Index c = 0; c < nc; ++c) {

@@ -45,9 +45,7 @@ namespace {
 constexpr int kFallbackPasses = 3;
 constexpr int kHalvings = 12;
 
-bool admissible(const flow::Gas& gas, const flow::State& q) {
-  return q[0] > 0.0 && gas.pressure(q) > 0.0 && std::isfinite(q[4]);
-}
+bool admissible(const flow::Gas& gas, const flow::State& q) { return gas.admissible(q); }
 }
 
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
