@@ -138,10 +138,11 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   // The expected count is the generator's cells per bound volume on the background; a generator
   // meshes another field a little more or less densely (Gmsh's curvature sizing near the body),
   // so the target is corrected by the count obtained, up to three meshings.
+  const std::vector<double> lambda = meshgen::node_hessian(m, scalars);
   double goal = a.cells;
   for (int attempt = 1;; ++attempt) {
     opt.target_cells = goal;
-    const meshgen::AdaptedSizes sizes = meshgen::hessian_sizes(m, scalars, made_with, opt);
+    const meshgen::AdaptedSizes sizes = meshgen::hessian_sizes(m, lambda, made_with, opt);
     double body_min = std::numeric_limits<double>::infinity(), body_max = 0;
     for (size_t f = size_t(m.n_interior_faces); f < size_t(m.n_faces()); ++f)
       if (m.boundary_tag[f - size_t(m.n_interior_faces)] == mesh::kBody)

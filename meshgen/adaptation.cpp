@@ -88,20 +88,24 @@ void grade(const mesh::TetMesh& m, const std::vector<mesh::Index>& offset, const
 }
 }  // namespace
 
-AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<std::vector<double>>& fs,
-                           const std::vector<double>& made_with, const AdaptationOptions& opt) {
+std::vector<double> node_hessian(const mesh::TetMesh& m, const std::vector<std::vector<double>>& fs) {
   if (fs.empty()) throw std::invalid_argument("adaptation: no flow given");
+  std::vector<double> largest(size_t(m.n_nodes()), 0.0);
+  for (const auto& f : fs) {
+    if (f.size() != size_t(m.n_cells())) throw std::invalid_argument("adaptation: a flow's scalar has not one value per cell");
+    const std::vector<double> lambda = node_hessian_magnitude(m, f);
+    for (size_t n = 0; n < largest.size(); ++n) largest[n] = std::max(largest[n], lambda[n]);
+  }
+  return largest;
+}
+
+AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& lambda,
+                           const std::vector<double>& made_with, const AdaptationOptions& opt) {
   if (!(opt.target_cells > 0) || !(opt.min_size > 0) || !(opt.max_size >= opt.min_size) || !(opt.gradation > 0))
     throw std::invalid_argument("adaptation: the target cells, the sizes and the gradation must be positive, "
                                 "with min_size <= max_size");
   const size_t nn = size_t(m.n_nodes()), nc = size_t(m.n_cells());
   AdaptedSizes out;
-  out.node_hessian.assign(nn, 0.0);
-  for (const auto& f : fs) {
-    if (f.size() != nc) throw std::invalid_argument("adaptation: a flow's scalar has not one value per cell");
-    const std::vector<double> lambda = node_hessian_magnitude(m, f);
-    for (size_t n = 0; n < nn; ++n) out.node_hessian[n] = std::max(out.node_hessian[n], lambda[n]);
-  }
   double bound_integral = 0;
   for (size_t c = 0; c < nc; ++c) bound_integral += m.volume[c] / std::pow(made_with[c], 3);
   out.calibration = double(nc) / bound_integral;
@@ -126,7 +130,7 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<std::vector
   std::vector<double> shape(nn);
   double shape_min = std::numeric_limits<double>::infinity(), shape_max = 0;
   for (size_t n = 0; n < nn; ++n) {
-    const double l = out.node_hessian[n];
+    const double l = lambda[n];
     shape[n] = l > 0 ? std::pow(l, -e / 3) : std::numeric_limits<double>::infinity();
     if (l > 0) shape_min = std::min(shape_min, shape[n]), shape_max = std::max(shape_max, shape[n]);
   }

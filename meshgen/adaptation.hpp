@@ -37,16 +37,18 @@ struct AdaptationOptions {
 
 struct AdaptedSizes {
   std::vector<double> node_size;
-  std::vector<double> node_hessian;  // lambda per node (largest |eigenvalue| of the Hessian)
   double expected_cells = 0;
   double calibration = 0;         // cells per integral of h^-3 of the background
   long nodes_at_min = 0, nodes_at_max = 0, nodes_graded = 0;
 };
 
-// Sizes for the scalars fs (one vector per flow, one value per cell, all on m): lambda is the
-// largest of the flows' at each node, so that one mesh serves every flow (the angles of a static
-// trim). made_with: per cell, the size bound the background was meshed with at its centroid.
-AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<std::vector<double>>& fs,
+// lambda per node (the largest |eigenvalue| of the recovered Hessian) for the scalars fs (one
+// vector per flow, one value per cell, all on m): the largest of the flows' at each node, so that
+// one mesh serves every flow (the angles of a static trim).
+std::vector<double> node_hessian(const mesh::TetMesh& m, const std::vector<std::vector<double>>& fs);
+// The sizes for those lambda and the options' target count. made_with: per cell, the size bound
+// the background was meshed with at its centroid.
+AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& lambda,
                            const std::vector<double>& made_with, const AdaptationOptions& opt);
 
 // Volume-weighted averages of cell values at the nodes.

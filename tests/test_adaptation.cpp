@@ -63,20 +63,17 @@ TEST(SizeField, InterpolatesALinearFieldExactlyAndReadsBackTheSame) {
 
 TEST(Adaptation, TheRecoveredHessianIsTheCurvatureOfAQuadraticAndZeroForALinearField) {
   const mesh::TetMesh m = mesh::TetMesh::build(box(12, 0.0), "box", false);
-  std::vector<double> quadratic, lin, made_with(size_t(m.n_cells()), 0.1);
+  std::vector<double> quadratic, lin;
   for (const auto& c : m.cell_centroid) quadratic.push_back(c.x() * c.x()), lin.push_back(linear(c));
-  meshgen::AdaptationOptions opt;
-  opt.target_cells = 2.0 * m.n_cells();
-  opt.min_size = 1e-3, opt.max_size = 1.0, opt.coarsen = true;
-  const auto q = meshgen::hessian_sizes(m, {quadratic}, made_with, opt);
-  const auto l = meshgen::hessian_sizes(m, {lin}, made_with, opt);
+  const auto q = meshgen::node_hessian(m, {quadratic});
+  const auto l = meshgen::node_hessian(m, {lin});
   int interior = 0;
   for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
     const auto& x = m.x[size_t(n)];
     if (x.minCoeff() < 0.25 || x.maxCoeff() > 0.75) continue;  // one-sided near the boundary
     ++interior;
-    EXPECT_NEAR(q.node_hessian[size_t(n)], 2.0, 1e-9) << x.transpose();
-    EXPECT_LT(l.node_hessian[size_t(n)], 1e-9) << x.transpose();
+    EXPECT_NEAR(q[size_t(n)], 2.0, 1e-9) << x.transpose();
+    EXPECT_LT(l[size_t(n)], 1e-9) << x.transpose();
   }
   EXPECT_GT(interior, 100);
 }
@@ -93,7 +90,7 @@ TEST(Adaptation, SizesMeetTheTargetCountTheBoundsTheGradingAndTheCap) {
     meshgen::AdaptationOptions opt;
     opt.target_cells = 3.0 * m.n_cells();
     opt.min_size = 0.01, opt.max_size = 0.2, opt.gradation = 0.3, opt.coarsen = coarsen;
-    const auto s = meshgen::hessian_sizes(m, {shock}, made_with, opt);
+    const auto s = meshgen::hessian_sizes(m, meshgen::node_hessian(m, {shock}), made_with, opt);
     EXPECT_NEAR(s.expected_cells / opt.target_cells, 1.0, 1e-3) << "coarsen " << coarsen;
     const std::vector<double> cap = meshgen::cell_to_node_average(m, made_with);
     double at_shock = 1e9, far = 0;
