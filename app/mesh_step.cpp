@@ -58,7 +58,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
       std::cout << "meshing " << body.name() << " (" << (gmsh ? "Gmsh" : "CGAL") << "), level " << c.mesh.level
                 << " (size scale " << c.mesh.size_scale << "), far field radius " << opt.farfield_radius
                 << " D ...\n" << std::flush;
-    raw = meshgen::generate_mesh(c, &timings, gmsh_file);
+    raw = meshgen::generate_mesh(c, opt, &timings, gmsh_file);
   }
   const double mesh_seconds = seconds_since(t0);  // meshing, or reading the file
   MeshStep step{mesh::TetMesh::build(std::move(raw), source), {}};

@@ -22,6 +22,10 @@ inline constexpr double kEdgeOverBound = 1.5;
 // Gmsh; in the ft_cgal_mesher library). A Gmsh mesh's .msh file is also left at msh_out when
 // that is given.
 mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr, const std::string& msh_out = "");
+// The same with the case's options already made (mesher_options_from_case(c)): a size field is
+// then read once.
+mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherTimings* timings,
+                            const std::string& msh_out);
 // The reference capsule (every default of the schema) at a mesh level: what the verifications
 // and the benchmark use.
 io::Case reference_capsule_case(const std::string& level);

@@ -20,12 +20,12 @@ namespace ft::meshgen {
 namespace {
 // The case's generator on the case's body and options. Gmsh's mesh passes through a .msh file:
 // msh_path, or a temporary one removed after reading.
-mesh::RawMesh run_generator(const io::Case& c, const std::string& msh_path, MesherTimings* timings) {
-  if (c.mesh.generator != "gmsh") return mesh_fluid_domain(body_from_case(c), mesher_options_from_case(c), timings);
-  if (!msh_path.empty())
-    return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), msh_path, timings);
+mesh::RawMesh run_generator(const io::Case& c, const MesherOptions& opt, const std::string& msh_path,
+                            MesherTimings* timings) {
+  if (c.mesh.generator != "gmsh") return mesh_fluid_domain(body_from_case(c), opt, timings);
+  if (!msh_path.empty()) return mesh_fluid_domain_gmsh(body_from_case(c), opt, msh_path, timings);
   const io::TemporaryFile tmp("freetrim_gmsh", ".msh");
-  return mesh_fluid_domain_gmsh(body_from_case(c), mesher_options_from_case(c), tmp.path(), timings);
+  return mesh_fluid_domain_gmsh(body_from_case(c), opt, tmp.path(), timings);
 }
 }  // namespace
 
@@ -34,8 +34,13 @@ mesh::RawMesh run_generator(const io::Case& c, const std::string& msh_path, Mesh
 // (mesh_<hash>.ftm, with the keys and the mesher's figures beside it in mesh_<hash>.json); the
 // next request reads it: the same bits, as the mesher is deterministic, without its seconds.
 mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings, const std::string& msh_out) {
+  return generate_mesh(c, mesher_options_from_case(c), timings, msh_out);
+}
+
+mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherTimings* timings,
+                            const std::string& msh_out) {
   const char* cache = std::getenv("FREETRIM_MESH_CACHE");
-  if (cache == nullptr || *cache == '\0') return run_generator(c, msh_out, timings);
+  if (cache == nullptr || *cache == '\0') return run_generator(c, opt, msh_out, timings);
   nlohmann::ordered_json keys{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}};
   if (!c.mesh.size_field.empty()) {  // the field's content, not only its name
     std::ifstream field(c.mesh.size_field, std::ios::binary);
@@ -67,7 +72,7 @@ mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings, const std
   // members) reads a whole file or none.
   const std::string tmp = stem.str() + ".tmp" + std::to_string(::getpid());
   MesherTimings t;
-  mesh::RawMesh raw = run_generator(c, gmsh ? tmp + ".msh" : "", &t);
+  mesh::RawMesh raw = run_generator(c, opt, gmsh ? tmp + ".msh" : "", &t);
   if (gmsh) {
     if (!msh_out.empty())
       std::filesystem::copy_file(tmp + ".msh", msh_out, std::filesystem::copy_options::overwrite_existing);
