@@ -3,8 +3,6 @@
 // of the finest level of a uniform mesh study that has one, within 0.05 deg, with at most half
 // its cells. Both studies must have converged every run; a missing trim fails the check and says
 // which.
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <stdexcept>
@@ -18,23 +16,14 @@ using json = nlohmann::ordered_json;
 constexpr double kTrimTolerance = 0.05;  // deg
 constexpr double kCellFraction = 0.5;
 
-json read_study(const std::string& folder, const std::string& kind) {
-  const std::string path = (std::filesystem::path(folder) / "study.json").string();
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("adaptation: no study at " + path + " (run `freetrim study` into " + folder + ")");
-  json s = json::parse(in, nullptr, false);
-  if (s.is_discarded() || !s.is_object()) throw std::runtime_error("adaptation: " + path + " is not valid JSON");
-  if (s.value("kind", "") != kind)
-    throw std::runtime_error("adaptation: " + path + " is not a study of kind \"" + kind + "\"");
-  return s;
-}
 }  // namespace
 
 nlohmann::ordered_json adaptation(const Options& opt) {
   if (opt.studies.size() != 2)
     throw std::invalid_argument("adaptation: give the uniform mesh study's folder and the adapted mesh's "
                                 "variants study's folder (--studies UNIFORM ADAPTED)");
-  const json uniform = read_study(opt.studies[0], "mesh"), adapted = read_study(opt.studies[1], "variants");
+  const json uniform = read_study("adaptation", opt.studies[0], "mesh"),
+             adapted = read_study("adaptation", opt.studies[1], "variants");
   // The finest uniform level with a trim.
   json finest;
   for (const auto& l : uniform.value("levels", json::array()))

@@ -4,8 +4,6 @@
 // 2008: each GCI bounds its family's discretisation error of the extrapolated value). A family
 // without a usable extrapolation (a level without a trim, fewer than three levels, oscillatory
 // convergence, whose Richardson value is no estimate) fails the check and says which and why.
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <stdexcept>
@@ -16,16 +14,6 @@ namespace ft::verify {
 
 namespace {
 using json = nlohmann::ordered_json;
-
-json read_study(const std::string& folder) {
-  const std::string path = (std::filesystem::path(folder) / "study.json").string();
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("mesh-families: no study at " + path + " (run `freetrim study` into " + folder + ")");
-  json s = json::parse(in, nullptr, false);
-  if (s.is_discarded() || !s.is_object()) throw std::runtime_error("mesh-families: " + path + " is not valid JSON");
-  if (s.value("kind", "") != "mesh") throw std::runtime_error("mesh-families: " + path + " is not a mesh study (kind \"mesh\")");
-  return s;
-}
 
 // One family's row: its levels' trims and its extrapolation, or why it has none.
 json family_row(const std::string& folder, const json& s) {
@@ -54,7 +42,7 @@ nlohmann::ordered_json mesh_families(const Options& opt) {
   if (opt.studies.size() < 2)
     throw std::invalid_argument("mesh-families: give two or more mesh-study folders (--studies A B)");
   json families = json::array();
-  for (const std::string& folder : opt.studies) families.push_back(family_row(folder, read_study(folder)));
+  for (const std::string& folder : opt.studies) families.push_back(family_row(folder, read_study("mesh-families", folder, "mesh")));
 
   std::cout << "mesh families: the extrapolated static trims of " << families.size()
             << " mesh studies agree within the sum of their GCIs\n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -33,6 +34,17 @@ PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::
   }
   out.relative = largest / scale;
   return out;
+}
+
+nlohmann::ordered_json read_study(const std::string& check, const std::string& folder, const std::string& kind) {
+  const std::string path = (std::filesystem::path(folder) / "study.json").string();
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(check + ": no study at " + path + " (run `freetrim study` into " + folder + ")");
+  nlohmann::ordered_json s = nlohmann::ordered_json::parse(in, nullptr, false);
+  if (s.is_discarded() || !s.is_object()) throw std::runtime_error(check + ": " + path + " is not valid JSON");
+  if (s.value("kind", "") != kind)
+    throw std::runtime_error(check + ": " + path + " is not a study of kind \"" + kind + "\"");
+  return s;
 }
 
 std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness", "mesh-families", "adaptation"}; }

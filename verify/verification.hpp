@@ -33,6 +33,10 @@ struct PressureDifference {
 PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::vector<flow::State>& a,
                                                const std::vector<flow::State>& b);
 
+// The study.json of a `freetrim study` folder, of the given kind; a missing, malformed or other
+// study throws std::runtime_error naming the check (`check`) and the file.
+nlohmann::ordered_json read_study(const std::string& check, const std::string& folder, const std::string& kind);
+
 // The verifications.
 nlohmann::ordered_json freestream_fixed(const Options& opt);
 nlohmann::ordered_json mms(const Options& opt);
