@@ -35,6 +35,7 @@ target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json 
 add_library(ft_mesh_files
   io/isolated_reader.cpp
   io/vtu_mesh.cpp
+  io/vtu_declared_sizes.cpp
   io/gmsh_mesh.cpp
   io/mesh_files.cpp
   io/vtu_fields.cpp

@@ -138,6 +138,48 @@ TEST(VtuMesh, TruncatedFileIsAClearError) {
   EXPECT_FALSE(e.empty());
 }
 
+// A count the file cannot hold (VTK 9.1 allocates what the XML declares: gigabytes for a corrupt
+// NumberOfPoints, std::length_error for a negative NumberOfComponents) is refused before VTK
+// reads, naming the attribute; the file as written parses.
+TEST(VtuMesh, DeclaredSizesTheFileCannotHoldAreNamed) {
+  const fs::path path = temp_dir() / "sizes.vtu";
+  const mesh::RawMesh m = sample_mesh();
+  io::write_vtu_mesh(path.string(), m);
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  expect_same(m, io::parse_vtu_mesh(text, "sizes.vtu"));
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  auto error_parsing = [](const std::string& t) {
+    try {
+      io::parse_vtu_mesh(t, "sizes.vtu");
+    } catch (const MeshError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string points = "NumberOfPoints=\"" + std::to_string(m.nodes.size()) + "\"";
+  for (const auto& [bad, named] : std::vector<std::pair<std::string, std::string>>{
+           {replaced(points, "NumberOfPoints=\"4099276460824344803\""), "NumberOfPoints"},
+           {replaced(points, "NumberOfPoints = '40992764608'"), "NumberOfPoints"},
+           {replaced(points, "NumberOfPoints=\"&#52;0\""), "NumberOfPoints"},
+           {replaced("NumberOfComponents=\"3\"", "NumberOfComponents=\"-112\""), "NumberOfComponents"},
+           {replaced("NumberOfComponents=\"3\"", "NumberOfComponents=\"0\""), "NumberOfComponents"},
+           {replaced("NumberOfComponents=\"3\"", "NumberOfComponents=\"1000000000\""), "NumberOfComponents"}}) {
+    const std::string e = error_parsing(bad);
+    EXPECT_NE(e.find("sizes.vtu: corrupt .vtu"), std::string::npos) << e;
+    EXPECT_NE(e.find(named), std::string::npos) << e;
+  }
+  // The same through the file reader (a MeshError from the check, not the child's "crashed").
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << replaced(points, "NumberOfPoints=\"4099276460824344803\"");
+  const std::string e = error_reading(path.string());
+  EXPECT_NE(e.find("NumberOfPoints"), std::string::npos) << e;
+}
+
 TEST(VtuMesh, ForeignFileWithoutTagsSaysWhatIsMissing) {
   const fs::path path = temp_dir() / "foreign.vtu";
   vtkNew<vtkUnstructuredGrid> grid;

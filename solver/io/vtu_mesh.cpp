@@ -16,12 +16,15 @@
 #include <cerrno>
 #include <filesystem>
 #include <climits>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mesh_files.hpp"
 #include "output_file.hpp"
 #include "vtk_errors.hpp"
 #include "isolated_reader.hpp"
+#include "vtu_declared_sizes.hpp"
 
 namespace ft::io {
 
@@ -85,6 +88,9 @@ mesh::RawMesh read_vtu_in_process(const std::string& path) {
   errors->watch(reader);
   if (!reader->CanReadFile(path.c_str()))
     throw MeshError(path + ": not a readable VTK XML unstructured grid (.vtu)");
+  std::ostringstream text;
+  text << std::ifstream(path, std::ios::binary).rdbuf();
+  check_vtu_declared_sizes(text.view(), path);
   reader->SetFileName(path.c_str());
   return from_reader(reader, errors, path);
 }
@@ -97,6 +103,7 @@ mesh::RawMesh read_vtu_mesh(const std::string& path) {
 }
 
 mesh::RawMesh parse_vtu_mesh(const std::string& text, const std::string& path) {
+  check_vtu_declared_sizes(text, path);
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   vtkNew<VtkErrorCatcher> errors;
   errors->watch(reader);
