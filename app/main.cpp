@@ -16,6 +16,7 @@
 #include "io/input_file.hpp"
 #include "mesh/raw_mesh.hpp"
 #include "adapt.hpp"
+#include "estimate.hpp"
 #include "bench.hpp"
 #include "mesh_step.hpp"
 #include "output_folder.hpp"
@@ -284,6 +285,13 @@ int main(int argc, char** argv) {
                   "background's, which the flow refines)");
   adapt->add_flag("--json", adapt_json, "End stdout with one line of JSON: the figures");
 
+  std::string estimate_case;
+  bool estimate_json = false;
+  auto* estimate = app.add_subcommand("estimate", "Modified-Newtonian estimate of the case's trim angle and "
+                                                  "slope dCm/dalpha, in under a second");
+  estimate->add_option("case", estimate_case, "Case file (JSON)")->required()->check(CLI::ExistingFile);
+  estimate->add_flag("--json", estimate_json, "End stdout with one line of JSON: the figures and the Cm(alpha) scan");
+
   std::string bench_level = "medium";
   int bench_threads = 2, bench_repeats = 40;
   bool bench_json = false;
@@ -322,6 +330,11 @@ int main(int argc, char** argv) {
     if (*adapt) {
       const auto result = ft::app::run_adapt(adapt_args);
       if (adapt_json) std::cout << result.dump() << "\n";
+      return 0;
+    }
+    if (*estimate) {
+      const auto result = ft::app::run_estimate(ft::io::load_case(estimate_case));
+      if (estimate_json) std::cout << result.dump() << "\n";
       return 0;
     }
     if (*bench) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,9 @@
 #include <cstring>
 
 #include "bow_shock.hpp"
+#include "estimate.hpp"
+#include "newtonian.hpp"
+#include "pitch_derivatives.hpp"
 #include "flow/bow_shock_position.hpp"
 #include "flow/total_enthalpy.hpp"
 #include "io/checkpoint.hpp"
@@ -32,19 +36,18 @@ struct Done {};  // the resumed motion has finished: on to the summary
 // The steady history, written as it grows (a run that fails keeps it up to the failure).
 class HistoryFile {
  public:
-  HistoryFile(const std::string& path, double alpha) : out_(path), alpha_(alpha) {
+  explicit HistoryFile(const std::string& path) : out_(path) {
     out_ << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,first_order_cells,fallback_cells,vacuum_cells\n"
          << std::setprecision(12);
   }
   void close(const std::string& path) { io::close_checked(out_, path); }
   void write(const run::HistoryRow& r) {
     out_ << r.iteration << ",0," << r.residual_rho << "," << r.ca << "," << r.cn << "," << r.cm << ","
-         << alpha_ << "," << r.first_order_cells << "," << r.fallback_cells << "," << r.vacuum_cells << "\n" << std::flush;
+         << r.alpha_deg << "," << r.first_order_cells << "," << r.fallback_cells << "," << r.vacuum_cells << "\n" << std::flush;
   }
 
  private:
   std::ofstream out_;
-  double alpha_;
 };
 
 // Where the positivity fallback fired most: printed and kept in the summary.
@@ -146,6 +149,7 @@ std::string steady_fingerprint(const io::Case& c, long cells) {
   nlohmann::ordered_json f;
   for (const char* k : {"geometry", "mesh", "flow", "steady"}) f[k] = c.resolved[k];
   f["steady"].erase("start_from");
+  if (c.dynamics.mode == "trim") f["trim"] = c.resolved["trim"];  // its state is at the trim, not at alpha
   f["cells"] = cells;
   return f.dump();
 }
@@ -203,7 +207,7 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   std::ofstream hist(hist_path, resume ? std::ios::app : std::ios::trunc);
   if (!resume)
     hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual,inner_iterations,"
-            "inner_drop_orders,alpha_band_deg,alpha_band_mean_deg\n";
+            "inner_drop_orders,alpha_band_deg,alpha_band_mean_deg,fit_trim_deg,fit_swing_deg\n";
   hist << std::setprecision(17);  // a resumed run's rows compare bit for bit
   std::cout << c.dynamics.mode << " motion from alpha " << c.flow.alpha_deg << " deg (time in D / U_ref, U_ref = "
             << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed")
@@ -273,7 +277,8 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
       if (c.dynamics.fields_every > 0 && r.step % c.dynamics.fields_every == 0) write_series(r.step, r.t);
       hist << r.step << "," << r.t << "," << r.alpha_deg << "," << r.omega << "," << r.cm << "," << r.ca << ","
            << r.cn << "," << r.dcm_dt << "," << r.criterion << "," << r.gcl_residual << "," << r.inner_iterations
-           << "," << r.inner_drop_orders << "," << r.band_deg << "," << r.band_mean_deg << "\n" << std::flush;
+           << "," << r.inner_drop_orders << "," << r.band_deg << "," << r.band_mean_deg << "," << r.fit_trim_deg
+           << "," << r.fit_swing_deg << "\n" << std::flush;
       if (first_step < 0) first_step = r.step - 1;
       if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -282,8 +287,9 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
         // (trim_band_deg), in wall minutes at the current pace.
         std::string estimate = "-";
         const double seconds_per_step = elapsed / double(r.step - first_step);
-        const bool band = c.dynamics.trim_criterion == "band";
-        const double v = band ? r.band_deg : std::abs(r.cm), target = band ? c.dynamics.trim_band_deg : c.dynamics.trim_cm_tol;
+        const bool band = c.dynamics.trim_criterion == "band", fit = c.dynamics.trim_criterion == "fit";
+        const double v = fit ? r.fit_swing_deg : band ? r.band_deg : std::abs(r.cm);
+        const double target = fit ? c.dynamics.trim_fit_deg : band ? c.dynamics.trim_band_deg : c.dynamics.trim_cm_tol;
         if (c.dynamics.mode == "free" && last_line_t >= 0 && r.t > last_line_t && v < last_line_value) {
           const double rate = std::log(last_line_value / v) / (r.t - last_line_t);
           const double t_left = std::log(std::max(1.0, v / target)) / rate;
@@ -296,7 +302,9 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
         last_line_value = v;
         std::cout << "  step " << std::setw(7) << r.step << "  t " << std::setw(9) << r.t << "  alpha "
                   << std::setw(9) << r.alpha_deg << "  Cm " << std::setw(12) << r.cm << "  dCm/dt " << std::setw(12)
-                  << r.dcm_dt << "  band " << std::setw(10) << r.band_deg << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
+                  << r.dcm_dt << "  band " << std::setw(10) << r.band_deg
+                  << (fit ? "  fit " + std::to_string(r.fit_trim_deg) + " (swing " + std::to_string(r.fit_swing_deg) + ")" : "")
+                  << "  inner " << std::setw(3) << r.inner_iterations << " (" << std::setprecision(2)
                   << r.inner_drop_orders << std::setprecision(6) << " orders)  elapsed " << std::setw(7) << elapsed
                   << " s  (" << seconds_per_step << " s/step)  est. to trim " << estimate << "\n" << std::flush;
       }
@@ -319,16 +327,22 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     s["motion"]["alpha_band_deg"] = number_or_null(u.band_width_deg);
     s["motion"]["alpha_band_mean_deg"] = number_or_null(u.band_mean_deg);
     s["motion"]["band_time"] = c.dynamics.trim_band_time;
+    // The fitted oscillator's trim over the last dynamics.trim_fit_time, whichever criterion stopped the run.
+    s["motion"]["fitted_trim_deg"] = number_or_null(u.fit_trim_deg);
+    s["motion"]["fitted_swing_deg"] = number_or_null(u.fit_swing_deg);
+    s["motion"]["fit_time"] = c.dynamics.trim_fit_time;
     // The limit cycle over the last dynamics.limit_cycle_periods periods (NaN: not that many yet).
     const bool cycling = u.stopped_by == "limit_cycle";
     if (!std::isnan(u.cycle_mean_deg))
       s["motion"]["limit_cycle"] = {{"stationary", cycling}, {"mean_deg", u.cycle_mean_deg},
                                     {"amplitude_deg", u.cycle_amplitude_deg}, {"period", u.cycle_period},
                                     {"periods", c.dynamics.limit_cycle_periods}};
+    s["pitch_derivatives"] = pitch_derivatives(hist_path, c);
     s["criterion_met"] = met;
     // At a stationary limit cycle the trim angle is the cycle's time mean (criterion_met stays
     // false: the band or eq. 13 did not hold).
-    s["alpha_trim_deg"] = met       ? nlohmann::ordered_json(band ? u.band_mean_deg : u.alpha_deg)
+    const bool fit = c.dynamics.trim_criterion == "fit";
+    s["alpha_trim_deg"] = met       ? nlohmann::ordered_json(band ? u.band_mean_deg : fit ? u.fit_trim_deg : u.alpha_deg)
                           : cycling ? nlohmann::ordered_json(u.cycle_mean_deg)
                                     : nlohmann::ordered_json(nullptr);
     s["steps"] = u.steps;
@@ -378,6 +392,64 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
   }
 }
 
+namespace {
+// dynamics.mode "trim": the first angle and slope (the modified-Newtonian estimate's unless the
+// case gives them), the stream turned to it, the driver's settings; what was chosen goes to `out`.
+run::TrimSettings trim_settings(const io::Case& c, std::vector<flow::State>& q, flow::Residual& residual,
+                                nlohmann::ordered_json& out) {
+  const meshgen::NewtonianEstimate e = meshgen::newtonian_estimate(c);
+  const bool from_estimate = c.trim.start == "estimate" && e.trim_deg.has_value();
+  if (c.trim.start == "estimate" && !e.trim_deg)
+    std::cout << "trim: the modified-Newtonian estimate has no stable trim between 0 and 90 deg; starting at "
+                 "flow.alpha_deg\n";
+  const double start = from_estimate ? *e.trim_deg : c.flow.alpha_deg;
+  run::TrimSettings t;
+  t.slope_per_rad = c.trim.slope_per_rad.value_or(e.slope_per_rad);
+  if (!(t.slope_per_rad < 0))
+    throw io::CaseError(c.source + ": key \"trim.slope_per_rad\": the modified-Newtonian slope at " +
+                        std::to_string(start) + " deg is " + std::to_string(e.slope_per_rad) +
+                        " per rad, not a stable one (< 0): give the slope");
+  t.orders_per_update = c.trim.orders_per_update;
+  t.relaxation = c.trim.relaxation;
+  t.alpha_tol_deg = c.trim.alpha_tol_deg;
+  t.secant_min_deg = c.trim.secant_min_deg;
+  residual.set_free_stream_alpha(start);
+  q.assign(q.size(), residual.config().free_stream.state());
+  out = {{"start_alpha_deg", start},
+         {"start", from_estimate ? "modified-Newtonian estimate" : "flow.alpha_deg"},
+         {"estimate_alpha_deg", e.trim_deg ? nlohmann::ordered_json(*e.trim_deg) : nlohmann::ordered_json()},
+         {"start_slope_per_rad", t.slope_per_rad},
+         {"slope_from", c.trim.slope_per_rad ? "trim.slope_per_rad" : "modified-Newtonian estimate"}};
+  std::cout << "trim solver: from alpha " << start << " deg (" << out["start"].get<std::string>() << "), slope "
+            << t.slope_per_rad << " per rad; an angle update after each " << t.orders_per_update
+            << " orders of the residual, until one would move it by at most " << t.alpha_tol_deg << " deg\n";
+  return t;
+}
+
+void write_trim_summary(const run::TrimDriver& trim, const run::SteadyResult& r, const flow::Residual& residual,
+                        nlohmann::ordered_json& out) {
+  const double alpha = residual.config().free_stream.alpha_deg;
+  out["converged"] = trim.converged() && r.stopped_by == "residual";
+  out["alpha_final_deg"] = alpha;
+  out["cm_final"] = r.loads.cm;
+  out["alpha_trim_deg"] = trim.trim_deg(alpha, r.loads.cm);
+  out["slope_per_rad"] = trim.slope_per_rad();
+  out["iterations"] = r.iterations;
+  out["seconds"] = r.seconds;
+  nlohmann::ordered_json updates = nlohmann::ordered_json::array();
+  const long moves = trim.moves();
+  for (const auto& u : trim.updates())
+    updates.push_back({{"iteration", u.iteration}, {"alpha_deg", u.alpha_deg}, {"cm", u.cm},
+                       {"slope_per_rad", u.slope_per_rad}, {"residual", u.residual}});
+  out["angle_updates"] = moves;
+  out["updates"] = updates;
+  std::cout << "  trim " << std::setprecision(10) << out["alpha_trim_deg"].get<double>() << " deg (alpha "
+            << alpha << ", Cm " << r.loads.cm << "; " << moves << " angle updates, " << r.iterations
+            << " iterations, " << std::setprecision(4) << r.seconds << " s)" << std::setprecision(6)
+            << (out["converged"] == true ? "" : "; NOT converged") << "\n";
+}
+}  // namespace
+
 nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const std::string& dir,
                                 const nlohmann::ordered_json& mesh_summary, bool resume) {
   nlohmann::ordered_json s;
@@ -398,7 +470,10 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
     try {
       if (resume) {
         std::cout << "resuming the " << c.dynamics.mode << " motion from " << dir << "/checkpoint.bin\n";
-        run_motion(c, residual, moving, q, dir, s, true);
+        nlohmann::ordered_json damping;
+        const io::Case damped = with_damping_rule(c, damping);
+        if (!damping.empty()) s["damping"] = damping;
+        run_motion(damped, residual, moving, q, dir, s, true);
         throw Done{};
       }
       // The steady start's fields and body surface (taken or solved), and where its residual is.
@@ -425,10 +500,23 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       } else {
         if (!start.empty())
           std::cout << "steady.start_from: " << start << " does not exist (yet): solving the steady start here\n";
-        std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
-        HistoryFile history(dir + "/history.csv", c.flow.alpha_deg);
-        const run::SteadyResult r = run::solve_steady(residual, q, c, [&history](const run::HistoryRow& h) {
+        std::optional<run::TrimDriver> trim;
+        if (c.dynamics.mode == "trim") {
+          trim.emplace(trim_settings(c, q, residual, s["trim"]));
+        } else {
+          std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
+        }
+        HistoryFile history(dir + "/history.csv");
+        double last_alpha = residual.config().free_stream.alpha_deg;
+        const run::SteadyResult r = run::solve_steady(residual, q, c, [&](const run::HistoryRow& h) {
           history.write(h);
+          if (trim && residual.config().free_stream.alpha_deg != last_alpha) {
+            last_alpha = residual.config().free_stream.alpha_deg;
+            std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific << std::setprecision(3)
+                      << h.residual_rho << std::defaultfloat << std::setprecision(8) << "  Cm " << h.cm << " at alpha "
+                      << h.alpha_deg << ": alpha -> " << last_alpha << " deg (slope " << std::setprecision(5)
+                      << trim->slope_per_rad() << " per rad)\n" << std::setprecision(6);
+          }
           if (h.iteration % 500 == 1 || h.linear_iterations > 0)  // (every Newton step)
             std::cout << "  it " << std::setw(6) << h.iteration << "  res " << std::scientific
                       << std::setprecision(3) << h.residual_rho << std::defaultfloat
@@ -440,9 +528,10 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
                                                         std::to_string(h.seconds) + " s"
                                                   : "")
                       << "\n" << std::flush;
-        });
+        }, trim ? &*trim : nullptr);
         history.close(dir + "/history.csv");
-        s["steady"] = {{"alpha_deg", c.flow.alpha_deg}, {"iterations", r.iterations},
+        if (trim) write_trim_summary(*trim, r, residual, s["trim"]);
+        s["steady"] = {{"alpha_deg", residual.config().free_stream.alpha_deg}, {"iterations", r.iterations},
                        {"stopped_by", r.stopped_by}, {"residual_drop_orders", r.residual_drop_orders},
                        {"ca", r.loads.ca}, {"cn", r.loads.cn}, {"cm", r.loads.cm},
                        {"cl", r.loads.cl}, {"cd", r.loads.cd}, {"fallback_cells_total", r.total_fallback_cells},
@@ -466,11 +555,18 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       const bool capped = s["steady"]["stopped_by"] == "max_iterations";
       s["status"] = capped ? "incomplete" : "complete";
       if (capped) s["reason"] = "not converged in steady.max_iterations";
-      if (c.dynamics.mode != "fixed") {
+      if (c.dynamics.mode == "trim" && !capped && !(s["trim"]["converged"] == true)) {
+        s["status"] = "incomplete";
+        s["reason"] = "the trim angle's search had not converged";
+      }
+      if (c.dynamics.mode != "fixed" && c.dynamics.mode != "trim") {
         s["status"] = "running";  // what --resume reads if this process is killed
         s["mesh"] = mesh_summary;
         io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
-        run_motion(c, residual, moving, q, dir, s, false);
+        nlohmann::ordered_json damping;
+        const io::Case damped = with_damping_rule(c, damping);
+        if (!damping.empty()) s["damping"] = damping;
+        run_motion(damped, residual, moving, q, dir, s, false);
       }
     } catch (const Done&) {
     } catch (const timestep::NonPhysicalState& e) {

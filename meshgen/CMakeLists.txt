@@ -1,5 +1,5 @@
 # Geometry of the bodies (no CGAL): profiles, exact distance, areas and volumes.
-add_library(ft_geometry axisymmetric_body.cpp shapes.cpp sizing.cpp size_field.cpp adaptation.cpp bow_shock.cpp
+add_library(ft_geometry axisymmetric_body.cpp shapes.cpp sizing.cpp size_field.cpp adaptation.cpp bow_shock.cpp newtonian.cpp
             case_geometry.cpp)
 # nanoflann (Debian libnanoflann-dev, header only): the size field's k-d tree.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)

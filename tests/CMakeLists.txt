@@ -1,6 +1,8 @@
 include(GoogleTest)
 add_executable(unit_tests
   test_profile.cpp
+  test_newtonian.cpp
+  test_oscillator_fit.cpp
   test_sizing.cpp
   test_adaptation.cpp
   test_motion.cpp

@@ -286,5 +286,54 @@ import json, sys
 a = json.load(open('$work/adapt/adapt.json'))
 sys.exit(0 if abs(a['cells'] / 70000 - 1) <= 0.05 else 1)"
 
+# The modified-Newtonian estimate: a stable trim and slope, as JSON.
+check "estimate" bash -c "'$exe' estimate '$src/cases/note_case3.json' --json >'$work/estimate.out'"
+check "estimate: a stable trim" python3 -c "
+import json, sys
+e = json.loads(open('$work/estimate.out').read().splitlines()[-1])
+sys.exit(0 if e['alpha_trim_deg'] > 0 and e['dcm_dalpha_per_rad'] < 0 and len(e['scan']['cm']) == 91 else 1)"
+
+# The trim solver on the coarse mesh at first order: its angle, then a steady run from the free
+# stream at that angle has Cm within what the tolerance allows (1e-4 deg times the slope).
+cat >"$work/trim.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "dynamics": { "mode": "trim" }, "steady": { "solver": "lu_sgs", "residual_orders": 8, "max_iterations": 3000 } }
+JSON
+check "trim mode" "$exe" run "$work/trim.json" --out "$work/trim"
+check "trim mode: converged" python3 -c "
+import json, sys
+t = json.load(open('$work/trim/summary.json'))['trim']
+sys.exit(0 if t['converged'] and t['angle_updates'] >= 2 else 1)"
+alpha=$(python3 -c "import json; print(repr(json.load(open('$work/trim/summary.json'))['trim']['alpha_trim_deg']))")
+sed "s/\"mode\": \"trim\"/\"mode\": \"fixed\"/; s/\"order\": 1/\"order\": 1, \"alpha_deg\": $alpha/" "$work/trim.json" >"$work/trim_fixed.json"
+check "steady run at the trim" "$exe" run "$work/trim_fixed.json" --out "$work/trim_fixed"
+check "trim mode: Cm there is zero to the tolerance" python3 -c "
+import json, sys
+s = json.load(open('$work/trim_fixed/summary.json'))['steady']
+sys.exit(0 if abs(s['cm']) < 1e-4 * 3.1416 / 180 * 0.3 else 1)"
+cat >"$work/trim_start.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream" },
+  "dynamics": { "mode": "trim" }, "steady": { "start_from": "$work/trim/steady_start.bin" } }
+JSON
+expect_error "trim mode: no steady.start_from" 2 'key "steady.start_from": not taken with dynamics.mode "trim"' \
+  "$exe" run "$work/trim_start.json" --out "$work/trim_start"
+# Critical damping from the estimate's slope, the fitted-oscillator criterion's columns (a few steps).
+cat >"$work/critical.json" <<JSON
+{ "mesh": { "file": "$work/a/mesh.ftm" }, "flow": { "reference_velocity": "freestream", "order": 1 },
+  "dynamics": { "mode": "free", "damping": "critical", "trim_criterion": "fit", "inner_solver": "lu_sgs" },
+  "steady": { "solver": "lu_sgs", "max_iterations": 200 } }
+JSON
+check "critical damping" "$exe" run "$work/critical.json" --out "$work/critical" --max-steps 3
+check "critical damping: c = 2 sqrt(I k) less the flow's own, in the summary" python3 -c "
+import json, sys
+d = json.load(open('$work/critical/summary.json'))['damping']
+qs = 0.5 * 3.14159265358979 / 4
+k, flow = -qs * d['dcm_dalpha_per_rad'], -qs * d['cm_q']
+sys.exit(0 if d['rule'] == 'critical' and abs(d['damping'] - max(0, 2 * (0.1 * k) ** 0.5 - flow)) < 1e-12 and d['damping_ratio'] == 1 else 1)"
+check "fitted-trim columns in the motion history" grep -q "fit_trim_deg,fit_swing_deg" "$work/critical/history_motion.csv"
+echo '{ "flow": { "reference_velocity": "freestream" }, "dynamics": { "damping": "critcal" } }' >"$work/damping.json"
+expect_error "damping: a word that is not a rule" 2 'key "dynamics.damping": expected number >= 0 and <= 1e+06 or one of {"critical", "optimal"}' \
+  "$exe" mesh "$work/damping.json"
+
 echo "$passes passed, $fails failed"
 [ "$fails" = 0 ]

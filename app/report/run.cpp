@@ -32,7 +32,7 @@ std::string time_taken(const json& s, const std::string& mode) {
   const bool taken = at(st, "start_from").is_string();  // its seconds are the other run's
   double total = 0;
   for (double t : {mesh_s, taken ? NAN : steady_s, motion_s}) total += std::isfinite(t) ? t : 0;
-  std::string t = "Took " + duration(total) + ": mesh " + duration(mesh_s) + (mode == "fixed" ? ", steady solution " : ", steady start ") +
+  std::string t = "Took " + duration(total) + ": mesh " + duration(mesh_s) + (mode == "fixed" || mode == "trim" ? ", steady solution " : ", steady start ") +
                   (taken ? "taken from another run (its " + duration(steady_s) + " not counted)" : duration(steady_s));
   if (std::isfinite(motion_s))
     t += ", motion " + duration(motion_s) + " (" + value_text(at(m, "steps")) + " steps, " +
@@ -84,6 +84,17 @@ Answer run_answer(const json& s, const json& c, const std::string& mode) {
     a.lines.push_back(std::string(by == "max_iterations" ? "Not converged: " : "Converged: ") + how + " (" +
                       value_text(at(st, "iterations")) + " iterations, residual down " + fixed(number(st, "residual_drop_orders"), 1) +
                       " orders).");
+  } else if (mode == "trim") {
+    const json t = at(s, "trim");
+    const bool converged = at(t, "converged").is_boolean() && t["converged"].get<bool>();
+    a.label = "Trim angle of attack (trim solver)";
+    a.headline = "alpha_trim = " + fixed(number(t, "alpha_trim_deg"), 4) + "°";
+    if (!converged) a.tone = "warn";
+    a.lines.push_back(std::string(converged ? "Converged: " : "Not converged: ") + "the free stream's angle was driven to Cm = 0 in " +
+                      value_text(at(t, "angle_updates")) + " angle updates over " + value_text(at(t, "iterations")) +
+                      " iterations, from " + fixed(number(t, "start_alpha_deg"), 3) + "° (" + value_text(at(t, "start")) +
+                      "); at the last angle " + fixed(number(t, "alpha_final_deg"), 5) + "° Cm = " + sig(number(t, "cm_final"), 3) +
+                      ", the density residual down " + fixed(number(st, "residual_drop_orders"), 1) + " orders.");
   } else if (mode == "prescribed") {
     a.label = "Prescribed pitching";
     a.headline = value_text(at(m, "steps")) + " steps to t = " + sig(number(m, "physical_time"), 4) + " D/U_ref";
@@ -92,7 +103,13 @@ Answer run_answer(const json& s, const json& c, const std::string& mode) {
   } else if (stopped == "criterion") {
     a.label = "Trim angle of attack";
     const double trim = number(s, "alpha_trim_deg");
-    if (criterion == "band") {
+    if (criterion == "fit") {
+      a.headline = "alpha_trim = " + fixed(trim, 3) + "°";
+      a.lines.push_back("Decided by the fitted oscillator: a damped linear oscillator fitted to alpha over the last " +
+                        value_text(at(d, "trim_fit_time")) + " D/U_ref predicts at most " + sig(number(m, "fitted_swing_deg"), 2) +
+                        "° of swing still to come (" + value_text(at(d, "trim_fit_deg")) +
+                        "° asked for); the trim angle is the angle it is heading for.");
+    } else if (criterion == "band") {
       a.headline = "alpha_trim = " + fixed(trim, 2) + "° ± " + fixed(band / 2, 2) + "°";
       a.lines.push_back("Decided by the settling band: alpha stayed within a band " + fixed(band, 3) + "° wide (at most " +
                         value_text(at(d, "trim_band_deg")) + "° asked for) over the last " + sig(band_time, 3) +
@@ -129,7 +146,7 @@ Answer run_answer(const json& s, const json& c, const std::string& mode) {
       a.lines.push_back(b + (criterion == "band" ? " The criterion asks for at most " + value_text(at(d, "trim_band_deg")) + "°." : ""));
     a.lines.push_back("Continue it with a larger dynamics.max_steps (or --max-steps) and --resume.");
   }
-  if (status == "incomplete" && mode == "fixed")
+  if (status == "incomplete" && (mode == "fixed" || mode == "trim"))
     a.lines.push_back("This run is incomplete: " + (reason.empty() ? std::string("see summary.json") : reason) + ".");
   a.lines.push_back(time_taken(s, mode));
   return a;
@@ -142,7 +159,7 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
   std::vector<Section> out;
   Section flow{"Flow", {}, ""};
   flow.rows = {{"Mach number", v(f, "mach"), ""},
-               {mode == "fixed" ? "angle of attack" : "initial angle of attack", v(f, "alpha_deg"), "deg"},
+               {mode == "fixed" ? "angle of attack" : mode == "trim" ? "first angle of attack (flow.alpha_deg)" : "initial angle of attack", v(f, "alpha_deg"), "deg"},
                {"ratio of specific heats", v(f, "gamma"), ""},
                {"flux", flux_name(v(f, "flux")), ""},
                {"order", v(f, "order") == "2" ? "second (MUSCL)" : v(f, "order") == "1" ? "first" : v(f, "order"), ""},
@@ -151,14 +168,33 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
                                : v(f, "velocity_limiting") == "vector" ? ", velocity as a vector" : ", velocity by components"), ""},
                {"U_ref (time scale)", v(f, "reference_velocity") == "sound" ? "free-stream speed of sound" : "free-stream speed", ""}};
   out.push_back(flow);
-  if (mode != "fixed") {
+  if (mode == "trim") {
+    const json t = at(s, "trim"), tc = at(c, "trim");
+    Section tr{"Trim solver", {}, ""};
+    tr.rows = {{"first angle", fixed(number(t, "start_alpha_deg"), 4) + " (" + v(t, "start") + ")", "deg"},
+               {"first slope dCm/dalpha", sig(number(t, "start_slope_per_rad"), 4) + " (" + v(t, "slope_from") + ")", "1/rad"},
+               {"last slope (secant)", sig(number(t, "slope_per_rad"), 4), "1/rad"},
+               {"an update after the residual fell", v(tc, "orders_per_update"), "orders"},
+               {"converged when an update is at most", v(tc, "alpha_tol_deg"), "deg"},
+               {"angle updates", v(t, "angle_updates"), ""},
+               {"last angle, its Cm", fixed(number(t, "alpha_final_deg"), 6) + ", " + sig(number(t, "cm_final"), 3), "deg, -"},
+               {"trim angle (the last corrected by Cm / slope)", fixed(number(t, "alpha_trim_deg"), 6), "deg"},
+               {"converged", yes_no(at(t, "converged")), ""}};
+    out.push_back(tr);
+  }
+  if (mode != "fixed" && mode != "trim") {
     Section mo{"Motion", {}, ""};
     const bool dual = v(d, "time_integration") == "dual_time";
     mo.rows = {{"mode", mode == "free" ? "free oscillation in pitch" : "prescribed pitching", ""},
                {"time integration", dual ? "dual time (BDF2), " + solver_name(v(d, "inner_solver")) + " inner iterations" : "explicit four-stage (the note's)", ""}};
     if (mode == "free") {
       mo.rows.push_back({"inertia I_z", v(d, "inertia"), "rho D^5"});
-      mo.rows.push_back({"damping c", v(d, "damping"), "rho U_ref D^4"});
+      const json dr = at(s, "damping");
+      mo.rows.push_back({"damping c", dr.is_object() ? sig(number(dr, "damping"), 5) + " (" + v(dr, "rule") + ": damping ratio " +
+                                                           sig(number(dr, "damping_ratio"), 3) + " from the modified-Newtonian slope " +
+                                                           sig(number(dr, "dcm_dalpha_per_rad"), 4) + " per rad)"
+                                                     : v(d, "damping"),
+                         "rho U_ref D^4"});
     }
     if (dual) {
       mo.rows.push_back({"time step", v(d, "time_step"), "D/U_ref"});
@@ -178,7 +214,13 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
     if (mode == "free") {
       Section tr{"Trim criterion", {}, ""};
       const std::string crit = at(m, "trim_criterion").is_string() ? m["trim_criterion"].get<std::string>() : v(d, "trim_criterion");
-      if (crit == "band") {
+      if (crit == "fit") {
+        tr.rows = {{"criterion", "fitted oscillator: the swing it predicts is small and its trim has held", ""},
+                   {"predicted swing at most", v(d, "trim_fit_deg"), "deg"},
+                   {"fitted over the last", v(d, "trim_fit_time"), "D/U_ref"},
+                   {"predicted swing at the end", sig(number(m, "fitted_swing_deg"), 3), "deg"},
+                   {"fitted trim at the end", fixed(number(m, "fitted_trim_deg"), 4), "deg"}};
+      } else if (crit == "band") {
         tr.rows = {{"criterion", "settling band: alpha within a band over a time", ""},
                    {"band asked for, at most", v(d, "trim_band_deg"), "deg"},
                    {"over the last", v(d, "trim_band_time"), "D/U_ref"}};
@@ -202,9 +244,23 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
       }
       out.push_back(tr);
     }
+    if (const json pd = at(s, "pitch_derivatives"); pd.is_object()) {
+      Section p{"Pitch derivatives", {}, ""};
+      if (!(at(pd, "available").is_boolean() && pd["available"].get<bool>())) {
+        p.rows = {{"not available", v(pd, "reason"), ""}};
+      } else {
+        p.rows = {{"from", v(pd, "method"), ""},
+                  {"reduced frequency k = omega D / V", sig(number(pd, "reduced_frequency"), 4), ""},
+                  {"Cm_alpha", sig(number(pd, "cm_alpha_per_rad"), 4), "1/rad"},
+                  {"pitch-damping sum Cm_q + Cm_alphadot", sig(number(pd, "pitch_damping_sum"), 4), ""},
+                  {"dynamically stable in pitch (sum < 0)", yes_no(at(pd, "dynamically_stable")), ""}};
+        if (at(pd, "periods_fitted").is_number()) p.rows.push_back({"periods fitted", sig(number(pd, "periods_fitted"), 3), ""});
+      }
+      out.push_back(p);
+    }
   }
   if (st.is_object()) {
-    Section ss{mode == "fixed" ? "Steady solution" : "Steady start", {}, ""};
+    Section ss{mode == "fixed" || mode == "trim" ? "Steady solution" : "Steady start", {}, ""};
     // steady.cfl 0: flow.cfl for rk4, 10 for lu_sgs (the schema's default rule)
     const bool lu = v(sc, "solver") == "lu_sgs" || v(sc, "solver") == "newton";
     const std::string cfl = number(sc, "cfl") > 0 ? v(sc, "cfl") : lu ? "10" : v(f, "cfl");
@@ -328,10 +384,14 @@ json report_run(const fs::path& dir, const json& s) {
   r.sections(run_sections(s, c, mode));
 
   const json flow = at(c, "flow");
-  const double mach = number(flow, "mach"), stream_alpha = number(flow, "alpha_deg");
+  // A trim run is a steady solution at the angle it found: its pictures are a fixed run's.
+  const bool trim_mode = mode == "trim";
+  const std::string shown = trim_mode ? "fixed" : mode;
+  const double mach = number(flow, "mach");
+  const double stream_alpha = trim_mode ? number(at(s, "steady"), "alpha_deg") : number(flow, "alpha_deg");
   const double alpha0 = std::isfinite(number(at(s, "steady"), "alpha_deg")) ? number(at(s, "steady"), "alpha_deg") : stream_alpha;
   const fs::path initial = fs::exists(dir / "fields_0.vtu") ? dir / "fields_0.vtu" : dir / "fields.vtu";
-  const bool moved = mode != "fixed" && fs::exists(dir / "fields.vtu") && m.is_object();
+  const bool moved = shown != "fixed" && fs::exists(dir / "fields.vtu") && m.is_object();
   std::vector<std::string> field_files;
   if (fs::exists(initial)) field_files.push_back(initial.string());
   if (moved) field_files.push_back((dir / "fields.vtu").string());
@@ -362,16 +422,16 @@ json report_run(const fs::path& dir, const json& s) {
     std::tie(v.lo, v.hi) = range_of(array);
     return v;
   };
-  const std::string when0 = mode == "fixed" ? "" : " (start)";
+  const std::string when0 = shown == "fixed" ? "" : " (start)";
   if (!field_files.empty()) {
     r.heading("Flow field");
-    if (mode == "fixed") r.open("pair");  // Cp and Mach side by side; a moving run: its start and end
+    if (shown == "fixed") r.open("pair");  // Cp and Mach side by side; a moving run: its start and end
     for (const char* array : {"cp", "mach"}) {
       const std::string name = std::string(array) == "cp" ? "Cp" : "Mach";
       const std::string what = std::string(array) == "cp" ? "Pressure coefficient" : "Mach number";
-      if (mode != "fixed") r.open("pair");
+      if (shown != "fixed") r.open("pair");
       r.picture(std::string(array) + "_initial.png",
-                what + " on the symmetry plane and the body at " + (mode == "fixed" ? "" : "the initial ") + "alpha = " +
+                what + " on the symmetry plane and the body at " + (shown == "fixed" ? "" : "the initial ") + "alpha = " +
                     fixed(alpha0, 2) + "°" + (std::string(array) == "cp" ? " (cf. the note's Fig. 3)" : ""),
                 [&](const std::string& png) {
                   viz::FieldView v = view_of(array);
@@ -391,11 +451,11 @@ json report_run(const fs::path& dir, const json& s) {
                     viz::render_field((dir / "fields.vtu").string(), v, png);
                   });
       }
-      if (mode != "fixed") r.close();
+      if (shown != "fixed") r.close();
     }
-    if (mode == "fixed") r.close();
+    if (shown == "fixed") r.close();
   }
-  if (mode != "fixed") {
+  if (shown != "fixed") {
     const auto series = field_series(dir / "fields.pvd");
     r.heading("The oscillation");
     if (series.size() < 2) {
@@ -432,12 +492,37 @@ json report_run(const fs::path& dir, const json& s) {
     });
     r.close();
   }
+  if (trim_mode && fs::exists(dir / "history.csv")) {
+    r.heading("The trim solver's history");
+    auto cols = read_csv(dir / "history.csv");
+    r.open("pair");
+    r.picture("trim_alpha_history.png", "The free stream's angle against iteration: each step is an angle update",
+              [&](const std::string& png) {
+                viz::Chart ch{"Trim solver: angle of attack", "iteration", "alpha [deg]",
+                              {{"alpha", cols["iteration"], cols["alpha_deg"]}}};
+                if (!cols["iteration"].empty())
+                  ch.series.push_back(viz::reference_line("trim " + fixed(number(at(s, "trim"), "alpha_trim_deg"), 4) + " deg",
+                                                          number(at(s, "trim"), "alpha_trim_deg"), 0, cols["iteration"].back(),
+                                                          {0, 0, 0}));
+                viz::render_chart(ch, png);
+              });
+    r.picture("trim_cm_history.png", "|Cm| against iteration (log scale): it falls with the residual once the angle has settled",
+              [&](const std::string& png) {
+                std::vector<double> it, cm;
+                for (size_t k = 0; k < cols["cm"].size() && k < cols["iteration"].size(); ++k)
+                  if (cols["cm"][k] != 0) it.push_back(cols["iteration"][k]), cm.push_back(std::abs(cols["cm"][k]));
+                viz::Chart ch{"Trim solver: pitching moment", "iteration", "|Cm|", {{"|Cm|", it, cm}}};
+                ch.log_y = true;
+                viz::render_chart(ch, png);
+              });
+    r.close();
+  }
   r.open("pair");
   if (fs::exists(dir / "history.csv"))
-    r.picture("steady_residual.png", std::string(mode == "fixed" ? "Steady solution" : "Steady start") + ": density residual against iteration",
+    r.picture("steady_residual.png", std::string(shown == "fixed" ? "Steady solution" : "Steady start") + ": density residual against iteration",
               [&](const std::string& png) {
                 auto cols = read_csv(dir / "history.csv");
-                viz::Chart ch{mode == "fixed" ? "Steady solution: convergence" : "Steady start: convergence", "iteration",
+                viz::Chart ch{shown == "fixed" ? "Steady solution: convergence" : "Steady start: convergence", "iteration",
                               "density residual (L2)", {{"residual", cols["iteration"], cols["residual_rho"]}}};
                 ch.log_y = true;
                 viz::render_chart(ch, png);
@@ -448,7 +533,10 @@ json report_run(const fs::path& dir, const json& s) {
     });
   r.close();
   const std::string name = s.contains("case") ? fs::path(value_text(s["case"])).stem().string() : dir.filename().string();
-  const std::string kind = mode == "fixed" ? "steady run at a fixed angle" : mode == "free" ? "free oscillation" : "prescribed pitching";
+  const std::string kind = mode == "fixed"  ? "steady run at a fixed angle"
+                           : mode == "trim" ? "trim solver (a steady run whose angle is driven to Cm = 0)"
+                           : mode == "free" ? "free oscillation"
+                                            : "prescribed pitching";
   return r.write("freetrim run: " + name, kind + "; case " + value_text(at(s, "case")) + "; status " + s.value("status", "unknown") +
                                               (s.contains("reason") ? " (" + value_text(s["reason"]) + ")" : ""),
                  provenance(dir));

@@ -166,6 +166,13 @@ class Residual {
 
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }
+  // The free stream turned to another angle of attack (the trim solver's update): the far-field
+  // state follows; nothing else depends on the stream's direction (the limiter's scales and the
+  // vacuum bounds take its speed only).
+  void set_free_stream_alpha(double alpha_deg) {
+    config_.free_stream.alpha_deg = alpha_deg;
+    q_inf_ = config_.free_stream.state();
+  }
 
  private:
   State boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const;

@@ -89,6 +89,12 @@ void check_value(const SchemaKey& k, const J& v, const std::string& source) {
       for (const auto& x : v)
         if (!x.is_number() || !std::isfinite(x.get<double>())) fail(source, k.path, expected);
       break;
+    case KeyType::NumberOrChoice:
+      if (v.is_number()) {
+        check_range(v.get<double>());
+        break;
+      }
+      [[fallthrough]];
     case KeyType::Choice: {
       if (!v.is_string()) fail(source, k.path, expected);
       const auto s = v.get<std::string>();
@@ -208,7 +214,8 @@ Case from_resolved(const J& r, const std::string& source) {
   const J& d = r["dynamics"];
   c.dynamics.mode = d["mode"];
   c.dynamics.inertia = d["inertia"];
-  c.dynamics.damping = d["damping"];
+  c.dynamics.damping_rule = d["damping"].is_string() ? d["damping"].get<std::string>() : "value";
+  c.dynamics.damping = d["damping"].is_number() ? d["damping"].get<double>() : 0.0;
   c.dynamics.time_integration = d["time_integration"];
   c.dynamics.time_step = d["time_step"];
   c.dynamics.inner_iterations = d["inner_iterations"];
@@ -222,6 +229,8 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.trim_criterion = d["trim_criterion"];
   c.dynamics.trim_band_time = d["trim_band_time"];
   c.dynamics.trim_band_deg = d["trim_band_deg"];
+  c.dynamics.trim_fit_time = d["trim_fit_time"];
+  c.dynamics.trim_fit_deg = d["trim_fit_deg"];
   c.dynamics.limit_cycle_periods = d["limit_cycle_periods"];
   c.dynamics.limit_cycle_amplitude_tol = d["limit_cycle_amplitude_tol"];
   c.dynamics.limit_cycle_mean_tol_deg = d["limit_cycle_mean_tol_deg"];
@@ -237,6 +246,13 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.prescribed_amplitude_deg = d["prescribed_amplitude_deg"];
   c.dynamics.prescribed_omega = d["prescribed_omega"];
   c.dynamics.prescribed_shape = d["prescribed_shape"];
+  const J& t = r["trim"];
+  c.trim.start = t["start"];
+  if (!t["slope_per_rad"].is_null()) c.trim.slope_per_rad = t["slope_per_rad"].get<double>();
+  c.trim.orders_per_update = t["orders_per_update"];
+  c.trim.relaxation = t["relaxation"];
+  c.trim.alpha_tol_deg = t["alpha_tol_deg"];
+  c.trim.secant_min_deg = t["secant_min_deg"];
   c.output.dir = r["output"]["dir"];
   return c;
 }
@@ -301,6 +317,9 @@ Case parse_case(const std::string& text, const std::string& source) {
          "flow.limiter \"venkatakrishnan\" and flow.limiter_scope \"cell\" (they are " +
              in_quotes(resolved["flow"]["limiter"].get<std::string>()) + " and " +
              in_quotes(resolved["flow"]["limiter_scope"].get<std::string>()) + ")");
+  if (resolved["dynamics"]["mode"] == "trim" && resolved["steady"]["start_from"].is_string())
+    fail(source, "steady.start_from",
+         "not taken with dynamics.mode \"trim\" (its run starts from the free stream at its first angle)");
   if (resolved["mesh"]["file"].is_string() && resolved["mesh"]["size_field"].is_string())
     fail(source, "mesh.size_field", "sizes a generated mesh; mesh.file names a mesh to read");
   // A relative mesh or size-field file is relative to the case file's folder.

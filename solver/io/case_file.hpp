@@ -68,7 +68,8 @@ struct Case {
   } steady;
   struct Dynamics {
     std::string mode;
-    double inertia, damping;
+    double inertia, damping;  // damping: the value, or 0 until the rule below sets it
+    std::string damping_rule;  // "value", "critical" or "optimal" (dynamics.damping's word)
     std::string time_integration;
     double time_step;
     int inner_iterations;
@@ -80,6 +81,7 @@ struct Case {
     double trim_rate_tol, trim_cm_tol;
     std::string trim_criterion;  // "eq13" or "band"
     double trim_band_time, trim_band_deg;
+    double trim_fit_time, trim_fit_deg;
     int limit_cycle_periods;  // 0: no limit-cycle stop
     double limit_cycle_amplitude_tol, limit_cycle_mean_tol_deg;
     std::string mesh_motion, spring_model;
@@ -89,6 +91,11 @@ struct Case {
     double prescribed_amplitude_deg, prescribed_omega;
     std::string prescribed_shape;
   } dynamics;
+  struct Trim {  // dynamics.mode "trim" (run/trim_driver.hpp)
+    std::string start;  // "estimate" or "case"
+    std::optional<double> slope_per_rad;
+    double orders_per_update, relaxation, alpha_tol_deg, secant_min_deg;
+  } trim;
   struct Output {
     std::string dir;
   } output;

@@ -42,6 +42,13 @@ SchemaKey choice(std::string path, std::string def, std::vector<std::string> cho
   k.doc = std::move(doc);
   return k;
 }
+SchemaKey number_or_choice(std::string path, double def, double lo, double hi, std::vector<std::string> choices,
+                           std::string doc) {
+  SchemaKey k = num(std::move(path), def, lo, hi, std::move(doc));
+  k.type = KeyType::NumberOrChoice;
+  k.choices = std::move(choices);
+  return k;
+}
 SchemaKey text(std::string path, std::string def, std::string doc) {
   SchemaKey k;
   k.path = std::move(path);
@@ -225,11 +232,15 @@ std::vector<SchemaKey> build() {
                     "keys: its steady solution is taken instead of solving again (the same bits; a study "
                     "of cases that share their start sets it); a missing file: solved here"),
 
-      choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed"},
-             "Body motion: fixed, free pitch oscillation, or prescribed pitching"),
+      choice("dynamics.mode", "fixed", {"fixed", "free", "prescribed", "trim"},
+             "Body motion: fixed, free pitch oscillation, or prescribed pitching; trim: a steady solution "
+             "whose free-stream angle is driven to Cm = 0 as it converges (keys trim.*)"),
       num("dynamics.inertia", 0.1, 0, 1e6, "Pitch inertia I_z [rho D^5]", kExclusive),
-      num("dynamics.damping", 0.03, 0, 1e6,
-          "Artificial damping c, T_z = -c omega [rho U_ref D^4]"),
+      number_or_choice("dynamics.damping", 0.03, 0, 1e6, {"critical", "optimal"},
+          "Artificial damping c, T_z = -c omega [rho U_ref D^4]; critical: c = 2 sqrt(I_z k), k = -q S D "
+          "dCm/dalpha from the modified-Newtonian estimate (freetrim estimate); optimal: the damping ratio "
+          "whose first overshoot just reaches the trim criterion's band (dynamics.trim_fit_deg, or half "
+          "dynamics.trim_band_deg) from the release's distance to the estimated trim: the quickest settling"),
       choice("dynamics.time_integration", "dual_time", {"dual_time", "explicit"},
              "Time-accurate scheme: BDF2 with pseudo-time iterations (large steps), or the note's "
              "explicit four-stage Runge-Kutta with a global CFL step"),
@@ -251,10 +262,17 @@ std::vector<SchemaKey> build() {
       num("dynamics.trim_rate_tol", 0.01, 0, 1, "Bound on |dCm/dt| over the window (eq. 13)",
           kExclusive),
       num("dynamics.trim_cm_tol", 1e-4, 0, 1, "Bound on |Cm| (eq. 13)", kExclusive),
-      choice("dynamics.trim_criterion", "eq13", {"eq13", "band"},
+      choice("dynamics.trim_criterion", "eq13", {"eq13", "band", "fit"},
              "When a free run has trimmed: the note's eq. 13, or the settling band (alpha within "
              "dynamics.trim_band_deg over the last dynamics.trim_band_time; the trim angle is then "
-             "alpha's time mean over that window; eq. 13 can hold mid-swing)"),
+             "alpha's time mean over that window; eq. 13 can hold mid-swing), or the fitted "
+             "oscillator (dynamics/oscillator_fit.hpp: Cm = Cm_0 + Cm_alpha alpha + Cm_omega omega over "
+             "the last dynamics.trim_fit_time; its trim angle once the swing it predicts from the "
+             "current angle and rate is within dynamics.trim_fit_deg and the fit's trim has held to "
+             "half that over half the window)"),
+      num("dynamics.trim_fit_time", 5.0, 0, 1e6, "Fitted oscillator: the window of the fit [D / U_ref]", kExclusive),
+      num("dynamics.trim_fit_deg", 0.01, 0, 90,
+          "Fitted oscillator: largest predicted remaining swing about the fitted trim [deg]", kExclusive),
       num("dynamics.trim_band_time", 10.0, 0, 1e6,
           "Settling band: the window, at least one pitch period [D / U_ref]", kExclusive),
       num("dynamics.trim_band_deg", 0.2, 0, 90, "Settling band: largest max - min of alpha in the window [deg]",
@@ -291,6 +309,22 @@ std::vector<SchemaKey> build() {
       num("dynamics.prescribed_omega", 1.0, 0, 1e3, "Prescribed pitching: angular frequency [U_ref / D]",
           kExclusive),
 
+      choice("trim.start", "estimate", {"estimate", "case"},
+             "dynamics.mode trim: the first angle, the modified-Newtonian trim (freetrim estimate) or "
+             "flow.alpha_deg"),
+      optional_num("trim.slope_per_rad", -1e3, -1e-9,
+                   "dynamics.mode trim: dCm/dalpha [1/rad] of the first angle updates (< 0; null: the "
+                   "modified-Newtonian estimate's); later ones take the secant of the last two"),
+      num("trim.orders_per_update", 2.0, 0, 16,
+          "dynamics.mode trim: the density residual falls this many orders after an angle update "
+          "(the flow's answer) before the next", kExclusive),
+      num("trim.relaxation", 1.0, 0, 2, "dynamics.mode trim: factor of the Newton step on the angle", kExclusive),
+      num("trim.alpha_tol_deg", 1e-4, 0, 10,
+          "dynamics.mode trim: the angle's search has converged when an update would move it by no more "
+          "than this [deg]; the run then converges the flow to steady.residual_orders", kExclusive),
+      num("trim.secant_min_deg", 0.1, 0, 90,
+          "dynamics.mode trim: the secant slope is taken from two updates at least this far apart [deg]"),
+
       optional_text("output.dir", "Output folder; default reports/runs/<name>"),
   };
 }
@@ -321,6 +355,13 @@ std::string describe_type(const SchemaKey& k) {
     case KeyType::OptionalNumber: s << "number or null"; range(); break;
     case KeyType::Bool: s << "true or false"; break;
     case KeyType::Vec3: s << "array of 3 numbers"; break;
+    case KeyType::NumberOrChoice:
+      s << "number";
+      range();
+      s << " or one of {";
+      for (size_t i = 0; i < k.choices.size(); ++i) s << (i ? ", " : "") << '"' << k.choices[i] << '"';
+      s << "}";
+      break;
     case KeyType::Choice: {
       s << "one of {";
       for (size_t i = 0; i < k.choices.size(); ++i) s << (i ? ", " : "") << '"' << k.choices[i] << '"';

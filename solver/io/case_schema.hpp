@@ -9,7 +9,8 @@
 
 namespace ft::io {
 
-enum class KeyType { Number, Integer, String, Bool, Choice, Vec3, OptionalString, OptionalNumber };
+// NumberOrChoice: a number in the key's range or one of its choices (dynamics.damping).
+enum class KeyType { Number, Integer, String, Bool, Choice, Vec3, OptionalString, OptionalNumber, NumberOrChoice };
 
 struct SchemaKey {
   std::string path;  // dotted: "flow.mach"
@@ -18,7 +19,7 @@ struct SchemaKey {
   bool required = false;
   double min = -1e300, max = 1e300;      // numbers and integers
   bool min_exclusive = false;
-  std::vector<std::string> choices;      // Choice
+  std::vector<std::string> choices;      // Choice, NumberOrChoice
   std::string doc;
 };
 

@@ -44,7 +44,7 @@ double rms_density_residual(const mesh::TetMesh& m, const std::vector<flow::Stat
 }  // namespace
 
 SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c,
-                          const std::function<void(const HistoryRow&)>& progress) {
+                          const std::function<void(const HistoryRow&)>& progress, TrimDriver* trim) {
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TetMesh& m = residual.mesh();
   const auto& fs = residual.config().free_stream;
@@ -161,14 +161,22 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     const bool in_band = long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const HistoryRow row{it + 1, r, out.loads.ca, out.loads.cn, out.loads.cm, residual.first_order_cells(),
-                         fallback_cells, vacuum_cells, linear_iterations, step_cfl, seconds};
+                         fallback_cells, vacuum_cells, linear_iterations, step_cfl, seconds, fs.alpha_deg};
     out.total_fallback_cells += fallback_cells;
     out.total_vacuum_cells += vacuum_cells;
     if (fallback_cells + vacuum_cells > 0) out.last_fallback_iteration = it + 1;
     const bool second_order_now = residual.config().order == order;
-    const bool last_by_residual = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
-    const bool last_by_cm = second_order_now && in_band;
-    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm || linear_iterations > 0) {
+    const bool target_met = second_order_now && out.residual_drop_orders >= c.steady.residual_orders;
+    bool trim_update = false;
+    if (trim && second_order_now) {
+      if (const auto next = trim->after_iteration(it + 1, fs.alpha_deg, out.loads.cm, r, target_met)) {
+        residual.set_free_stream_alpha(*next);
+        trim_update = true;
+      }
+    }
+    const bool last_by_residual = target_met && (!trim || trim->converged());
+    const bool last_by_cm = second_order_now && in_band && !trim;
+    if (it % c.steady.history_every == 0 || last_by_residual || last_by_cm || linear_iterations > 0 || trim_update) {
       out.history.push_back(row);
       if (progress) progress(row);
     }

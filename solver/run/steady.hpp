@@ -17,6 +17,7 @@
 #include "flow/loads.hpp"
 #include "flow/residual.hpp"
 #include "io/case_file.hpp"
+#include "trim_driver.hpp"
 
 namespace ft::run {
 
@@ -30,6 +31,7 @@ struct HistoryRow {
   int linear_iterations = 0;  // a Newton step (steady.solver "newton"): its GMRES iterations
   double cfl = 0;             // ... and its pseudo-time CFL number
   double seconds = 0;         // wall time since the solve began
+  double alpha_deg = 0;       // the free stream's angle (it moves in a trim run)
 };
 
 struct SteadyResult {
@@ -49,7 +51,11 @@ struct SteadyResult {
 flow::FlowConfig flow_config_from_case(const io::Case& c);
 
 // Solves in place: q holds the start (e.g. the previous angle's solution) and the result.
+// With a trim driver (dynamics.mode "trim") the free stream's angle follows its updates, the Cm
+// band does not stop the run, and the residual target stops it only once the driver's search
+// has converged; the residual's orders are still counted from the first iteration's.
 SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c,
-                          const std::function<void(const HistoryRow&)>& progress = {});
+                          const std::function<void(const HistoryRow&)>& progress = {},
+                          TrimDriver* trim = nullptr);
 
 }  // namespace ft::run

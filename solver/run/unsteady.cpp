@@ -9,6 +9,7 @@
 #include "io/checkpoint.hpp"
 
 #include "dynamics/limit_cycle.hpp"
+#include "dynamics/oscillator_fit.hpp"
 #include "dynamics/pitch.hpp"
 #include "flow/loads.hpp"
 #include "motion/ale_geometry.hpp"
@@ -82,6 +83,8 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
   dynamics::TrimCriterion criterion({c.dynamics.trim_criterion == "band", c.dynamics.trim_window,
                                      c.dynamics.trim_rate_tol, c.dynamics.trim_cm_tol, c.dynamics.trim_band_time,
                                      c.dynamics.trim_band_deg});
+  dynamics::FittedTrim fitted(c.dynamics.trim_fit_time, c.dynamics.trim_fit_deg);
+  const bool fit_criterion = c.dynamics.trim_criterion == "fit";
   dynamics::LimitCycle cycle({c.dynamics.limit_cycle_periods, c.dynamics.limit_cycle_amplitude_tol,
                               c.dynamics.limit_cycle_mean_tol_deg});
   UnsteadyResult out;
@@ -115,6 +118,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     wr.put("run.band_t", bt);
     wr.put("run.band_alpha", ba);
     wr.put("run.limit_cycle", cycle.samples());
+    wr.put("run.fitted_trim", fitted.samples());
     wr.put("run.counters", std::array<long, 3>{out.inner_iterations, long(out.inner_max), out.inner_not_converged});
     wr.put("run.max_gcl_residual", out.max_gcl_residual);
     wr.put("run.seconds", std::array<double, 4>{seconds_before + since(t_start), motion_seconds,
@@ -160,6 +164,9 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     if (lc.size() < 6 || (lc.size() - 6) % 3 != 0)
       rd.bad("run.limit_cycle", std::to_string(lc.size()) + " values; 6, and three per turning point");
     cycle.restore(lc);
+    std::vector<double> ft;
+    rd.get("run.fitted_trim", ft);
+    if (!fitted.restore(ft)) rd.bad("run.fitted_trim", std::to_string(ft.size()) + " values, not a fitted trim's samples");
     out.band_width_deg = criterion.band_width_deg();
     out.band_mean_deg = criterion.band_mean_deg();
     std::array<long, 3> counters{};
@@ -209,7 +216,10 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     l = loads(q, s.theta);
     out.dynamics_seconds += since(t_loads);
     out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
-    const bool met = free && criterion.add(t, l.cm, out.alpha_deg);
+    const bool met_rule = free && criterion.add(t, l.cm, out.alpha_deg);
+    const bool met_fit = free && fitted.add(t, out.alpha_deg);
+    const bool met = fit_criterion ? met_fit : met_rule;
+    out.fit_trim_deg = fitted.trim_deg(), out.fit_swing_deg = fitted.swing_deg();
     const bool cycling = free && cycle.add(t, out.alpha_deg, s.omega) && !met;
     out.cycle_mean_deg = cycle.mean_deg(), out.cycle_amplitude_deg = cycle.amplitude_deg(), out.cycle_period = cycle.period();
     out.band_width_deg = criterion.band_width_deg();
@@ -222,7 +232,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     const auto t_out = clock::now();
     if (row && (n % c.dynamics.history_every == 0 || met || fields_now))
       row({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion.rate(), out.band_width_deg,
-           out.band_mean_deg, met, ale.gcl_residual(), inner, drop});
+           out.band_mean_deg, out.fit_trim_deg, out.fit_swing_deg, met, ale.gcl_residual(), inner, drop});
     out.output_seconds += since(t_out);
     return met ? "criterion" : cycling ? "limit_cycle" : nullptr;
   };

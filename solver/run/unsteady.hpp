@@ -33,6 +33,7 @@ struct UnsteadyRow {
   double t, alpha_deg, omega, cm, ca, cn;
   double dcm_dt;  // eq. 13's windowed rate (NaN until the window is full)
   double band_deg, band_mean_deg;  // alpha's max - min and mean over dynamics.trim_band_time (NaN before)
+  double fit_trim_deg, fit_swing_deg;  // the fitted oscillator's trim and the swing it predicts (NaN before)
   bool criterion;
   double gcl_residual;
   int inner_iterations;  // dual time: pseudo-time iterations of the step (explicit: 1)
@@ -45,6 +46,7 @@ struct UnsteadyResult {
   long steps = 0;
   double t = 0, alpha_deg = 0, cm = 0;
   double band_width_deg = NAN, band_mean_deg = NAN;  // the last step's settling band (pitch.hpp)
+  double fit_trim_deg = NAN, fit_swing_deg = NAN;    // the last step's fitted oscillator (oscillator_fit.hpp)
   // Over the last dynamics.limit_cycle_periods periods (dynamics/limit_cycle.hpp; NaN before):
   // alpha's time mean, the mean half swing, the mean period.
   double cycle_mean_deg = NAN, cycle_amplitude_deg = NAN, cycle_period = NAN;
