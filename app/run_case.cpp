@@ -402,17 +402,12 @@ run::TrimSettings trim_settings(const io::Case& c, std::vector<flow::State>& q, 
   if (c.trim.start == "estimate" && !e.trim_deg)
     std::cout << "trim: the modified-Newtonian estimate has no stable trim between 0 and 90 deg; starting at "
                  "flow.alpha_deg\n";
-  const double start = from_estimate ? *e.trim_deg : c.flow.alpha_deg;
-  run::TrimSettings t;
-  t.slope_per_rad = c.trim.slope_per_rad.value_or(e.slope_per_rad);
+  const double start = run::trim_start_deg(c, e.trim_deg);
+  const run::TrimSettings t = run::trim_settings(c, e.slope_per_rad);
   if (!(t.slope_per_rad < 0))
     throw io::CaseError(c.source + ": key \"trim.slope_per_rad\": the modified-Newtonian slope at " +
                         std::to_string(start) + " deg is " + std::to_string(e.slope_per_rad) +
                         " per rad, not a stable one (< 0): give the slope");
-  t.orders_per_update = c.trim.orders_per_update;
-  t.relaxation = c.trim.relaxation;
-  t.alpha_tol_deg = c.trim.alpha_tol_deg;
-  t.secant_min_deg = c.trim.secant_min_deg;
   residual.set_free_stream_alpha(start);
   q.assign(q.size(), residual.config().free_stream.state());
   out = {{"start_alpha_deg", start},
@@ -471,7 +466,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       if (resume) {
         std::cout << "resuming the " << c.dynamics.mode << " motion from " << dir << "/checkpoint.bin\n";
         nlohmann::ordered_json damping;
-        const io::Case damped = with_damping_rule(c, damping);
+        const io::Case damped = meshgen::with_damping_rule(c, damping);
         if (!damping.empty()) s["damping"] = damping;
         run_motion(damped, residual, moving, q, dir, s, true);
         throw Done{};
@@ -564,7 +559,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
         s["mesh"] = mesh_summary;
         io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
         nlohmann::ordered_json damping;
-        const io::Case damped = with_damping_rule(c, damping);
+        const io::Case damped = meshgen::with_damping_rule(c, damping);
         if (!damping.empty()) s["damping"] = damping;
         run_motion(damped, residual, moving, q, dir, s, false);
       }

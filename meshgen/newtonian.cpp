@@ -1,6 +1,8 @@
 #include "newtonian.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 #include "case_geometry.hpp"
@@ -82,6 +84,41 @@ NewtonianEstimate newtonian_estimate(const io::Case& c) {
             newtonian_loads(body, cg, at * M_PI / 180.0, e.cp_max, 200, 720, -kHalfRate).cm) /
            (2 * kHalfRate);
   return e;
+}
+
+io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out) {
+  if (c.dynamics.damping_rule == "value") return c;
+  const NewtonianEstimate e = newtonian_estimate(c);
+  if (!(e.slope_per_rad < 0) || !e.trim_deg)
+    throw io::CaseError(c.source + ": key \"dynamics.damping\": \"" + c.dynamics.damping_rule +
+                        "\" needs a stable modified-Newtonian trim, and the estimate has none (slope " +
+                        std::to_string(e.slope_per_rad) + " per rad): give the damping as a number");
+  const double speed = c.flow.reference_velocity == "sound" ? c.flow.mach : 1.0;
+  const double stiffness = -0.5 * speed * speed * (M_PI / 4.0) * e.slope_per_rad;  // -q S D dCm/dalpha
+  const double critical = 2.0 * std::sqrt(c.dynamics.inertia * stiffness);
+  double zeta = 1.0, band = NAN;
+  if (c.dynamics.damping_rule == "optimal") {
+    band = c.dynamics.trim_criterion == "band" ? 0.5 * c.dynamics.trim_band_deg : c.dynamics.trim_fit_deg;
+    const double ratio = band / std::abs(c.flow.alpha_deg - *e.trim_deg);
+    if (ratio < 1) {
+      const double l = std::log(ratio);
+      zeta = -l / std::sqrt(M_PI * M_PI + l * l);
+    }
+  }
+  // The flow's own damping, -q S D dCm/d(omega), omega in U_ref / D: the motion's damping ratio is
+  // the artificial and the flow's together.
+  const double flow_damping = -0.5 * speed * speed * (M_PI / 4.0) * e.cm_q / speed;
+  io::Case d = c;
+  d.dynamics.damping = std::max(0.0, zeta * critical - flow_damping);
+  out = {{"rule", c.dynamics.damping_rule}, {"damping", d.dynamics.damping}, {"damping_ratio", zeta},
+         {"critical_damping", critical}, {"flow_damping_estimate", flow_damping},
+         {"dcm_dalpha_per_rad", e.slope_per_rad}, {"cm_q", e.cm_q},
+         {"estimate_alpha_trim_deg", *e.trim_deg}, {"from", "modified-Newtonian estimate"}};
+  if (!std::isnan(band)) out["band_deg"] = band;
+  std::cout << "dynamics.damping " << c.dynamics.damping_rule << ": c = " << d.dynamics.damping << " (the motion's damping "
+            << "ratio " << zeta << " of the critical " << critical << " less the flow's own " << flow_damping
+            << ", from the modified-Newtonian dCm/dalpha " << e.slope_per_rad << " per rad and Cm_q " << e.cm_q << ")\n";
+  return d;
 }
 
 }  // namespace ft::meshgen

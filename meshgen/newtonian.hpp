@@ -11,6 +11,7 @@
 // angle for the trim solver, a slope dCm/dalpha for its angle updates and for the critical
 // damping of a free run). It is not the Euler answer: the theory knows nothing of the flow's
 // expansion round the shoulder, which sets the Euler trim.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -45,5 +46,13 @@ struct NewtonianEstimate {
 
 // For the case's body, centre of gravity, Mach number and gamma.
 NewtonianEstimate newtonian_estimate(const io::Case& c);
+
+// The case with dynamics.damping set from its rule ("critical" or "optimal"; a number stays as it
+// is): the motion's damping 2 zeta sqrt(I_z k), k = -q S D dCm/dalpha, less the flow's own
+// -q S D Cm_q (D / V) (both from the estimate at its trim; no less than 0); zeta = 1 (critical),
+// or the damping ratio whose first overshoot exp(-pi zeta / sqrt(1 - zeta^2)) is the trim
+// criterion's band over the release's distance from the estimated trim (optimal: the quickest
+// settling of a second-order system into that band). What was chosen goes to `out`.
+io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out);
 
 }  // namespace ft::meshgen

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <deque>
+#include <functional>
 
 #include "dynamics/oscillator_fit.hpp"
 #include "run/trim_driver.hpp"

@@ -37,6 +37,8 @@ WHAT = {
     "consistency": "free-oscillation trim against the rigid-mesh free run and the static sweep",
     "frame_invariance": "one steady flow with the stream turned and with the mesh turned: the same to round-off",
     "uniqueness": "one steady flow at an angle near trim from four starts (free stream, 2 deg either side, a free run)",
+    "trim_solver": "the trim solver's angle against the static trim of three steady angles around it, and its cost",
+    "trim_solver_medium": "the trim solver against three steady angles, and its cost (medium)",
     "steady_machine_level": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (coarse)",
     "steady_machine_level_medium": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (medium)",
     "five_cases": "the note's five damping/inertia cases give the same trim",

@@ -114,7 +114,7 @@ step() {
 if [ "$profile" = full ]; then
   description="The thresholds' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
-meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, steady flows to 10 orders from 15 to 30 deg \
+meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), steady flows to 10 orders from 15 to 30 deg \
 (coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
 shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, a mesh adapted to the first level's flows against the finest level's trim, the static trim under seven discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
@@ -135,6 +135,8 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   step frame_invariance  "$exe" verify frame-invariance --json
   step uniqueness        "$exe" verify uniqueness --json
   step uniqueness_medium "$exe" verify uniqueness --level medium --json
+  step trim_solver       "$exe" verify trim-solver --json
+  step trim_solver_medium "$exe" verify trim-solver --level medium --json
   step steady_machine_level        "$exe" sweep cases/steady_machine_level.json --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level"
   step steady_machine_level_medium "$exe" sweep cases/steady_machine_level.json --level medium --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level_medium"
   step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json
@@ -162,13 +164,14 @@ else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
 (3 % bound), the robustness check at 40 deg, the hardest start (at 0 deg the coarse mesh's flow does not settle), moving-mesh checks over 100 steps (their GCL residual is \
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
-time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg (no trim angles: those, the \
+time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg, the trim solver against three steady angles (no free-oscillation trims: those, the \
 sphere, the consistency check and the mesh study are in the full profile)."
   # Longest first (uniqueness and frame_invariance: serial LU-SGS solves to 10 orders), so that
   # the two at a time end together; bench alone, first.
   step bench             "$exe" bench --level coarse --repeats 2 --json
   step uniqueness        "$exe" verify uniqueness --json
   step frame_invariance  "$exe" verify frame-invariance --json
+  step trim_solver       "$exe" verify trim-solver --json
   step cone20            "$exe" verify cone20 --level coarse --json
   step mms               "$exe" verify mms --level coarse --json
   step robustness        "$exe" sweep cases/capsule_robustness_coarse.json --alpha 40:1:40 --impulsive --json --out "$out/robustness"

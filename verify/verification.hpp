@@ -53,6 +53,8 @@ nlohmann::ordered_json consistency(const Options& opt);
 nlohmann::ordered_json frame_invariance(const Options& opt);
 // One angle's steady flow from four starts (free stream, 2 deg above and below, a free run): one Cm.
 nlohmann::ordered_json uniqueness(const Options& opt);
+// The trim solver's angle against the static trim of three steady angles around it, and its cost.
+nlohmann::ordered_json trim_solver(const Options& opt);
 // The extrapolated trims of two or more mesh studies (opt.studies) agree within their GCIs.
 nlohmann::ordered_json mesh_families(const Options& opt);
 // An adapted mesh's static trim against the finest uniform level's (--studies UNIFORM ADAPTED).

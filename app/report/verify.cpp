@@ -46,6 +46,9 @@ json check_of(const std::string& log, const json& j) {
         {at(at(j, "body_axes"), "cm_difference"), at(at(j, "body_axes"), "field_difference"),
          at(at(j, "components"), "cm_difference"), at(at(j, "components"), "field_difference")});
   else if (n == "uniqueness") set("Cm from four starts within 1e-8", at(j, "cm_spread"));
+  else if (n == "trim-solver")
+    set("|trim solver - static trim of three steady angles| <= 0.01 deg, at most 2 steady angles' iterations",
+        {at(j, "difference_deg"), at(j, "cost_ratio")});
   else if (n == "mesh-families" || n == "adaptation") set(j.value("threshold", "-"), at(j, "measured"));
   else if (j.contains("study")) {  // the study states its criterion and verdict (app/study_verdict.hpp)
     c["passed"] = at(j, "passed") == true;
@@ -306,6 +309,31 @@ json report_verify(const fs::path& dir) {
                 "their extrapolation and band (or why there is none), each discretisation choice's trim and its "
                 "difference from the first, and the free oscillations of the checks.", "subtitle");
     r.table(uncertainty_columns(), trims);
+  }
+  // The trim-solver checks' ways to the trim on one mesh: time and cell updates (measured).
+  std::vector<std::vector<std::string>> to_trim;
+  for (const auto& [name, j] : results) {
+    if (at(j, "name") != "trim-solver") continue;
+    const double cells = number(j, "cells");
+    auto row = [&](const std::string& how, const json& trim, double iterations, double seconds) {
+      to_trim.push_back({value_text(at(j, "level")) + " (" + value_text(at(j, "cells")) + " cells)", how, rounded_text(trim),
+                         value_text(json(long(iterations))), sig(iterations * cells, 3), fixed(seconds, 1)});
+    };
+    double it = 0, sec = 0;
+    for (const auto& a : j.value("sweep", json::array())) it += number(a, "iterations"), sec += number(a, "seconds");
+    row("static sweep: three angles from the free stream, quadratic zero of Cm", at(j, "static_trim_deg"), it, sec);
+    const json t = at(j, "trim_solver");
+    row("trim solver (dynamics.mode trim)", at(t, "alpha_trim_deg"), number(t, "iterations"), number(t, "seconds"));
+    for (const auto& f : j.value("free_runs", json::array()))
+      row("free oscillation, " + value_text(at(f, "case")) + " (damping " + sig(number(f, "damping"), 3) + ", " +
+              value_text(at(f, "trim_criterion")) + "; " + value_text(at(f, "steps")) + " steps)",
+          at(f, "alpha_trim_deg"), number(f, "iterations"), number(f, "seconds"));
+  }
+  if (!to_trim.empty()) {
+    r.heading("Time to trim (measured, not checked)");
+    r.paragraph("Each way to the trim on one mesh: its angle, its iterations (steady ones, or a free run's steady "
+                "start and pseudo-time iterations), cell updates (iterations times cells) and wall time.", "subtitle");
+    r.table({"mesh", "method", "trim [deg]", "iterations", "cell updates", "wall time [s]"}, to_trim);
   }
   // Each check with its threshold, what it measured, and its plots.
   const auto plots = verify_plots(dir, results);

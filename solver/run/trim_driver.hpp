@@ -24,6 +24,8 @@
 #include <optional>
 #include <vector>
 
+#include "io/case_file.hpp"
+
 namespace ft::run {
 
 struct TrimSettings {
@@ -34,6 +36,23 @@ struct TrimSettings {
   double secant_min_deg = 0.1;    // the secant slope from updates at least this far apart
   double max_step_deg = 5;        // no single update moves the angle more than this
 };
+
+// The case's trim.* keys, the first slope the case's trim.slope_per_rad or else `estimate_slope`
+// (the modified-Newtonian one; a caller checks it is < 0).
+inline TrimSettings trim_settings(const io::Case& c, double estimate_slope) {
+  TrimSettings t;
+  t.slope_per_rad = c.trim.slope_per_rad.value_or(estimate_slope);
+  t.orders_per_update = c.trim.orders_per_update;
+  t.relaxation = c.trim.relaxation;
+  t.alpha_tol_deg = c.trim.alpha_tol_deg;
+  t.secant_min_deg = c.trim.secant_min_deg;
+  return t;
+}
+
+// The first angle: the estimate's trim (trim.start "estimate", when it has one) or flow.alpha_deg.
+inline double trim_start_deg(const io::Case& c, std::optional<double> estimate_trim_deg) {
+  return c.trim.start == "estimate" && estimate_trim_deg ? *estimate_trim_deg : c.flow.alpha_deg;
+}
 
 struct TrimUpdate {
   long iteration;
