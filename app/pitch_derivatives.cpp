@@ -2,65 +2,34 @@
 
 #include <cmath>
 #include <deque>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "dynamics/oscillator_fit.hpp"
+#include "report/common.hpp"
 
 namespace ft::app {
 
 namespace {
-struct Columns {
-  std::vector<double> t, alpha_deg, omega, cm;
-};
-
-Columns read_history(const std::string& path) {
-  Columns h;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return h;
-  std::vector<std::string> names;
-  {
-    std::istringstream s(line);
-    for (std::string n; std::getline(s, n, ',');) names.push_back(n);
-  }
-  auto index = [&](const std::string& n) {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return int(i);
-    return -1;
-  };
-  const int it = index("time"), ia = index("alpha_deg"), io = index("omega"), ic = index("cm");
-  if (it < 0 || ia < 0 || io < 0 || ic < 0) return h;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::istringstream s(line);
-    for (std::string x; std::getline(s, x, ',');) v.push_back(std::strtod(x.c_str(), nullptr));
-    if (int(v.size()) < int(names.size())) continue;
-    h.t.push_back(v[size_t(it)]), h.alpha_deg.push_back(v[size_t(ia)]), h.omega.push_back(v[size_t(io)]),
-        h.cm.push_back(v[size_t(ic)]);
-  }
-  return h;
-}
-
 nlohmann::ordered_json none(const std::string& why) { return {{"available", false}, {"reason", why}}; }
 }  // namespace
 
 nlohmann::ordered_json pitch_derivatives(const std::string& history_csv, const io::Case& c) {
-  const Columns h = read_history(history_csv);
-  if (h.t.size() < 16) return none("fewer than 16 steps in " + history_csv);
+  auto cols = report::read_csv(history_csv);  // (the report's reader of the run's CSV files)
+  const std::vector<double> &t = cols["time"], &alpha_deg = cols["alpha_deg"], &omega = cols["omega"], &cm = cols["cm"];
+  if (t.size() < 16 || alpha_deg.size() != t.size() || omega.size() != t.size() || cm.size() != t.size())
+    return none("fewer than 16 steps in " + history_csv);
   const double speed = c.flow.reference_velocity == "sound" ? c.flow.mach : 1.0;
   const double qsd = 0.5 * speed * speed * (M_PI / 4.0);  // q S D, D = 1
   const double inertia = c.dynamics.inertia, damping = c.dynamics.damping;
   nlohmann::ordered_json out{{"available", true}};
   if (c.dynamics.mode == "prescribed") {
     const double w = c.dynamics.prescribed_omega, period = 2 * M_PI / w;
-    const long whole = long(std::floor(h.t.back() / period));
+    const long whole = long(std::floor(t.back() / period));
     if (whole < 2) return none("fewer than two whole periods of the prescribed motion");
     std::vector<double> a, o, m;
-    for (size_t i = 0; i < h.t.size(); ++i)
-      if (h.t[i] >= period && h.t[i] <= whole * period)
-        a.push_back(h.alpha_deg[i] * M_PI / 180.0), o.push_back(h.omega[i]), m.push_back(h.cm[i]);
+    for (size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= period && t[i] <= whole * period)
+        a.push_back(alpha_deg[i] * M_PI / 180.0), o.push_back(omega[i]), m.push_back(cm[i]);
     const dynamics::MomentFit f = dynamics::fit_moment(a, o, m);
     if (!f.ok) return none("the moment fit failed");
     out["method"] = "forced oscillation: Cm = Cm_0 + Cm_alpha alpha + Cm_omega omega over periods 2.." + std::to_string(whole);
@@ -72,8 +41,8 @@ nlohmann::ordered_json pitch_derivatives(const std::string& history_csv, const i
   } else {
     // The last half of the run's time, resampled at its mean step.
     std::deque<std::pair<double, double>> tail;
-    for (size_t i = 0; i < h.t.size(); ++i)
-      if (h.t[i] >= 0.5 * h.t.back()) tail.emplace_back(h.t[i], h.alpha_deg[i]);
+    for (size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= 0.5 * t.back()) tail.emplace_back(t[i], alpha_deg[i]);
     double step = 0;
     const std::vector<double> a = dynamics::uniform_samples(tail, step);
     const dynamics::RecurrenceFit f = dynamics::fit_recurrence(a);
