@@ -7,6 +7,7 @@
 #include "animation.hpp"
 #include "charts.hpp"
 #include "common.hpp"
+#include "newtonian.hpp"
 #include "scenes.hpp"
 
 namespace ft::app::report {
@@ -308,13 +309,11 @@ std::vector<Section> run_sections(const json& s, const json& c, const std::strin
   return out;
 }
 
-// Cp at the stagnation point: behind a normal shock (Rayleigh's pitot formula) for M > 1,
-// isentropic below.
+// Cp at the stagnation point: behind a normal shock (Rayleigh's pitot formula, the Newtonian
+// estimate's Cp_max) for M > 1, isentropic below.
 double stagnation_cp(double m, double g) {
-  const double p0_over_p = m > 1 ? std::pow((g + 1) * (g + 1) * m * m / (4 * g * m * m - 2 * (g - 1)), g / (g - 1)) *
-                                       (1 - g + 2 * g * m * m) / (g + 1)
-                                 : std::pow(1 + 0.5 * (g - 1) * m * m, g / (g - 1));
-  return (p0_over_p - 1) / (0.5 * g * m * m);
+  if (m > 1) return meshgen::newtonian_cp_max(m, g);
+  return (std::pow(1 + 0.5 * (g - 1) * m * m, g / (g - 1)) - 1) / (0.5 * g * m * m);
 }
 
 // fields.pvd's series: (time, file) in the order written.
