@@ -32,7 +32,7 @@ namespace ft::dynamics {
 struct RecurrenceFit {
   bool ok = false;         // enough samples and a fixed point (no root at z = 1)
   double trim = NAN;       // alpha_T, in the samples' unit
-  double a1 = NAN, a2 = NAN, b = NAN;
+  double a1 = NAN, a2 = NAN;
   double rms_misfit = NAN;  // of the one-step prediction, in the samples' unit
   std::complex<double> root{NAN, NAN};  // the dominant root (largest modulus; Im >= 0)
   double spectral_radius = NAN;
@@ -62,7 +62,6 @@ inline RecurrenceFit fit_recurrence(const std::vector<double>& alpha) {
   if (f.root.imag() < 0) f.root = std::conj(f.root);
   f.spectral_radius = std::abs(f.root);
   if (!(std::abs(denominator) > 1e-12)) return f;
-  f.b = x(2) + ref * denominator;  // back from the centred samples
   f.trim = ref + x(2) / denominator;
   f.ok = std::isfinite(f.trim);
   return f;
