@@ -26,6 +26,7 @@ add_library(ft_core
   run/newton_krylov.cpp
   run/steady.cpp
   run/unsteady.cpp
+  dynamics/pitch_derivatives.cpp
 )
 target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ft_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

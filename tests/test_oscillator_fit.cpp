@@ -8,6 +8,8 @@
 #include <functional>
 
 #include "dynamics/oscillator_fit.hpp"
+#include "dynamics/pitch_derivatives.hpp"
+#include "io/case_file.hpp"
 #include "run/trim_driver.hpp"
 
 using namespace ft;
@@ -123,4 +125,45 @@ TEST(TrimDriver, DrivesALaggingFlowToItsTrimWithAWrongFirstSlope) {
     EXPECT_LT(d.slope_per_rad(), 0.0) << first_slope;
     EXPECT_LT(d.moves(), 12) << first_slope;
   }
+}
+
+// The pitch derivatives of a run (dynamics/pitch_derivatives.hpp) from histories whose
+// derivatives are known: a free oscillator I alpha'' = q S D (Cm_alpha (alpha - alpha_T) +
+// Cm_omega omega) in closed form, and a forced sine with the moment those derivatives give.
+TEST(PitchDerivatives, AFreeAndAForcedHistoryGiveTheDerivativesTheyWereMadeWith) {
+  const double cm_alpha = -0.12, cm_omega = -0.09, inertia = 1.3, qsd = 0.5 * M_PI / 4.0, trim = 23.6;
+  const double sigma = -qsd * cm_omega / (2 * inertia), wn2 = -qsd * cm_alpha / inertia, wd = std::sqrt(wn2 - sigma * sigma);
+  const double h = 0.4, deg = M_PI / 180.0;
+  dynamics::MotionHistory free, forced;
+  for (int k = 1; k <= 240; ++k) {
+    const double t = h * k, e = std::exp(-sigma * t);
+    const double theta = -e * std::cos(wd * t), rate = e * (sigma * std::cos(wd * t) + wd * std::sin(wd * t));  // [deg]
+    free.t.push_back(t), free.alpha_deg.push_back(trim + theta), free.omega.push_back(rate * deg);
+    free.cm.push_back(cm_alpha * theta * deg + cm_omega * rate * deg);
+    const double w = 0.2, a = 0.7 * std::sin(w * t), adot = 0.7 * w * std::cos(w * t);
+    forced.t.push_back(t), forced.alpha_deg.push_back(trim + a), forced.omega.push_back(adot * deg);
+    forced.cm.push_back(cm_alpha * a * deg + cm_omega * adot * deg);
+  }
+  io::Case c = io::parse_case(R"({"flow": {"reference_velocity": "freestream"},
+                                  "dynamics": {"mode": "free", "damping": 0, "inertia": 1.3}})", "free.json");
+  const auto f = dynamics::pitch_derivatives(free, c);
+  ASSERT_TRUE(f["available"].get<bool>()) << f.dump();
+  EXPECT_NEAR(f["cm_alpha_per_rad"].get<double>(), cm_alpha, 1e-6);
+  EXPECT_NEAR(f["pitch_damping_sum"].get<double>(), cm_omega, 1e-6);
+  EXPECT_NEAR(f["from_moment"]["pitch_damping_sum"].get<double>(), cm_omega, 1e-9);
+  EXPECT_NEAR(f["reduced_frequency"].get<double>(), wd, 1e-9);
+  EXPECT_TRUE(f["dynamically_stable"].get<bool>());
+  c = io::parse_case(R"({"flow": {"reference_velocity": "freestream"},
+                         "dynamics": {"mode": "prescribed", "prescribed_omega": 0.2, "prescribed_amplitude_deg": 0.7}})",
+                     "forced.json");
+  const auto p = dynamics::pitch_derivatives(forced, c);
+  ASSERT_TRUE(p["available"].get<bool>()) << p.dump();
+  EXPECT_NEAR(p["cm_alpha_per_rad"].get<double>(), cm_alpha, 1e-9);
+  EXPECT_NEAR(p["pitch_damping_sum"].get<double>(), cm_omega, 1e-9);
+  EXPECT_NEAR(p["half_swing_deg"].get<double>(), 0.7, 0.01);
+  // A growing swing (negative damping) is dynamically unstable; too short a history gives none.
+  for (size_t k = 0; k < forced.cm.size(); ++k) forced.cm[k] = cm_alpha * (forced.alpha_deg[k] - trim) * deg - cm_omega * forced.omega[k];
+  EXPECT_FALSE(dynamics::pitch_derivatives(forced, c)["dynamically_stable"].get<bool>());
+  forced.t.resize(10), forced.alpha_deg.resize(10), forced.omega.resize(10), forced.cm.resize(10);
+  EXPECT_FALSE(dynamics::pitch_derivatives(forced, c)["available"].get<bool>());
 }

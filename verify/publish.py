@@ -39,6 +39,7 @@ WHAT = {
     "uniqueness": "one steady flow at an angle near trim from four starts (free stream, 2 deg either side, a free run)",
     "trim_solver": "the trim solver's angle against the static trim of three steady angles around it, and its cost",
     "trim_solver_medium": "the trim solver against three steady angles, and its cost (medium)",
+    "pitch_damping": "the pitch-damping sum from free and forced oscillations at reduced frequencies 0.02-0.2",
     "steady_machine_level": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (coarse)",
     "steady_machine_level_medium": "steady flows from 15 to 30 deg reach 10 orders with the limiter live (medium)",
     "five_cases": "the note's five damping/inertia cases give the same trim",

@@ -114,7 +114,7 @@ step() {
 if [ "$profile" = full ]; then
   description="The thresholds' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
-meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), steady flows to 10 orders from 15 to 30 deg \
+meshes, frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), free against forced pitch damping at four reduced frequencies (coarse), steady flows to 10 orders from 15 to 30 deg \
 (coarse and medium), the five note cases, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
 shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, a mesh adapted to the first level's flows against the finest level's trim, the static trim under seven discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
@@ -137,6 +137,8 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   step uniqueness_medium "$exe" verify uniqueness --level medium --json
   step trim_solver       "$exe" verify trim-solver --json
   step trim_solver_medium "$exe" verify trim-solver --level medium --json
+  # Free and forced oscillations at four reduced frequencies (coarse): the pitch-damping sums agree.
+  step pitch_damping     "$exe" verify pitch-damping --json
   step steady_machine_level        "$exe" sweep cases/steady_machine_level.json --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level"
   step steady_machine_level_medium "$exe" sweep cases/steady_machine_level.json --level medium --alpha 15:3:30 --impulsive --json --out "$out/steady_machine_level_medium"
   step five_cases        "$exe" study cases/study_five_cases.json --out "$out/five_cases" --json

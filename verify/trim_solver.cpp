@@ -20,6 +20,20 @@
 
 namespace ft::verify {
 
+TrimSolution solve_trim(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c) {
+  const meshgen::NewtonianEstimate e = meshgen::newtonian_estimate(c);
+  run::TrimDriver driver(run::trim_settings(c, e.slope_per_rad));
+  residual.set_free_stream_alpha(run::trim_start_deg(c, e.trim_deg));
+  q.assign(size_t(residual.mesh().n_cells()), residual.config().free_stream.state());
+  TrimSolution t;
+  t.steady = run::solve_steady(residual, q, c, {}, &driver);
+  t.alpha_deg = driver.trim_deg(residual.config().free_stream.alpha_deg, t.steady.loads.cm);
+  t.slope_per_rad = driver.slope_per_rad();
+  t.moves = driver.moves();
+  t.converged = driver.converged() && t.steady.stopped_by == "residual";
+  return t;
+}
+
 nlohmann::ordered_json trim_solver(const Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
   const double tol_deg = 0.01, most_cost = 2.0, offset = 0.25;
@@ -47,16 +61,15 @@ nlohmann::ordered_json trim_solver(const Options& opt) {
                              {"tolerance_deg", tol_deg}, {"most_cost_ratio", most_cost}};
 
   flow::Residual residual(m, run::flow_config_from_case(ct));
-  run::TrimDriver driver(run::trim_settings(ct, e.slope_per_rad));
-  residual.set_free_stream_alpha(run::trim_start_deg(ct, e.trim_deg));
-  std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
-  const run::SteadyResult rt = run::solve_steady(residual, q, ct, {}, &driver);
-  const double trim = driver.trim_deg(residual.config().free_stream.alpha_deg, rt.loads.cm);
-  const bool trim_converged = driver.converged() && rt.stopped_by == "residual";
-  std::cout << std::setprecision(10) << "  trim solver: " << trim << " deg (" << driver.moves() << " angle updates, "
+  std::vector<flow::State> q;
+  const TrimSolution ts = solve_trim(residual, q, ct);
+  const run::SteadyResult& rt = ts.steady;
+  const double trim = ts.alpha_deg;
+  const bool trim_converged = ts.converged;
+  std::cout << std::setprecision(10) << "  trim solver: " << trim << " deg (" << ts.moves << " angle updates, "
             << rt.iterations << " iterations, " << std::setprecision(4) << rt.seconds << " s, "
             << (trim_converged ? "converged" : "NOT converged") << ")\n" << std::flush;
-  out["trim_solver"] = {{"alpha_trim_deg", trim}, {"angle_updates", driver.moves()}, {"iterations", rt.iterations},
+  out["trim_solver"] = {{"alpha_trim_deg", trim}, {"angle_updates", ts.moves}, {"iterations", rt.iterations},
                         {"seconds", rt.seconds}, {"converged", trim_converged}};
 
   std::vector<double> alphas{trim - offset, trim, trim + offset}, cms;

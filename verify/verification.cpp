@@ -47,7 +47,7 @@ nlohmann::ordered_json read_study(const std::string& check, const std::string& f
   return s;
 }
 
-std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness", "trim-solver", "mesh-families", "adaptation"}; }
+std::vector<std::string> names() { return {"mms", "cone15", "cone20", "sphere", "freestream-fixed", "freestream-moving", "gcl", "deformation-limit", "temporal-order", "consistency", "frame-invariance", "uniqueness", "trim-solver", "pitch-damping", "mesh-families", "adaptation"}; }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "freestream-fixed") return freestream_fixed(opt);
@@ -63,6 +63,7 @@ nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (name == "frame-invariance") return frame_invariance(opt);
   if (name == "uniqueness") return uniqueness(opt);
   if (name == "trim-solver") return trim_solver(opt);
+  if (name == "pitch-damping") return pitch_damping(opt);
   if (name == "mesh-families") return mesh_families(opt);
   if (name == "adaptation") return adaptation(opt);
   std::string known;

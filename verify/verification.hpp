@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "flow/gas.hpp"
+#include "flow/residual.hpp"
+#include "io/case_file.hpp"
+#include "run/steady.hpp"
 
 namespace ft::verify {
 
@@ -33,6 +36,18 @@ struct PressureDifference {
 PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::vector<flow::State>& a,
                                                const std::vector<flow::State>& b);
 
+// The trim solver (dynamics.mode "trim", run/trim_driver.hpp) on residual's mesh, as `freetrim run`
+// takes it: from the free stream at the modified-Newtonian estimate's trim, with its slope, unless
+// the case gives them. q is set to that start and ends as the converged flow at the trim.
+struct TrimSolution {
+  double alpha_deg = NAN;  // the trim: the last angle corrected by its Cm over the slope
+  double slope_per_rad = NAN;  // the driver's last slope
+  long moves = 0;              // angle updates
+  bool converged = false;      // the angle's search ended and the residual met its target
+  run::SteadyResult steady;
+};
+TrimSolution solve_trim(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c);
+
 // The study.json of a `freetrim study` folder, of the given kind; a missing, malformed or other
 // study throws std::runtime_error naming the check (`check`) and the file.
 nlohmann::ordered_json read_study(const std::string& check, const std::string& folder, const std::string& kind);
@@ -57,6 +72,9 @@ nlohmann::ordered_json uniqueness(const Options& opt);
 nlohmann::ordered_json trim_solver(const Options& opt);
 // The extrapolated trims of two or more mesh studies (opt.studies) agree within their GCIs.
 nlohmann::ordered_json mesh_families(const Options& opt);
+// Free (c = 0) and forced oscillations at reduced frequencies 0.02-0.2: their pitch-damping sums
+// agree within 10 % at each frequency.
+nlohmann::ordered_json pitch_damping(const Options& opt);
 // An adapted mesh's static trim against the finest uniform level's (--studies UNIFORM ADAPTED).
 nlohmann::ordered_json adaptation(const Options& opt);
 

@@ -49,6 +49,11 @@ json check_of(const std::string& log, const json& j) {
   else if (n == "trim-solver")
     set("|trim solver - static trim of three steady angles| <= 0.01 deg, at most 2 steady angles' iterations",
         {at(j, "difference_deg"), at(j, "cost_ratio")});
+  else if (n == "pitch-damping")
+    set("free (c = 0) and forced pitch-damping sums within " + fixed(100 * number(j, "tolerance"), 0) +
+            " % at each reduced frequency, and the forced sum within as much with twice the pseudo-time iterations "
+            "(measured: |free - forced| / |forced|, then the change, per frequency)",
+        at(j, "measured"));
   else if (n == "mesh-families" || n == "adaptation") set(j.value("threshold", "-"), at(j, "measured"));
   else if (j.contains("study")) {  // the study states its criterion and verdict (app/study_verdict.hpp)
     c["passed"] = at(j, "passed") == true;
@@ -334,6 +339,34 @@ json report_verify(const fs::path& dir) {
     r.paragraph("Each way to the trim on one mesh: its angle, its iterations (steady ones, or a free run's steady "
                 "start and pseudo-time iterations), cell updates (iterations times cells) and wall time.", "subtitle");
     r.table({"mesh", "method", "trim [deg]", "iterations", "cell updates", "wall time [s]"}, to_trim);
+  }
+  // The pitch-damping checks' derivatives against reduced frequency (stable: the better-converged
+  // forced sum is negative).
+  std::vector<std::vector<std::string>> damping;
+  auto stable = [](double sum) { return std::isnan(sum) ? std::string("-") : sum < 0 ? std::string("yes") : std::string("no"); };
+  for (const auto& [name, j] : results) {
+    if (at(j, "name") != "pitch-damping") continue;
+    for (const auto& f : j.value("frequencies", json::array())) {
+      const json free = at(f, "free"), forced = at(f, "forced");
+      damping.push_back({value_text(at(j, "level")) + " (" + value_text(at(j, "cells")) + " cells)",
+                         sig(number(free, "reduced_frequency"), 3), sig(number(free, "half_swing_deg"), 3),
+                         sig(number(free, "cm_alpha_per_rad"), 4), sig(number(forced, "cm_alpha_per_rad"), 4),
+                         sig(number(free, "pitch_damping_sum"), 4), sig(number(forced, "pitch_damping_sum"), 4),
+                         sig(number(at(f, "forced_twice_the_inner_iterations"), "pitch_damping_sum"), 4),
+                         fixed(100 * number(f, "relative_difference"), 1),
+                         stable(number(at(f, "forced_twice_the_inner_iterations"), "pitch_damping_sum"))});
+    }
+  }
+  if (!damping.empty()) {
+    r.heading("Pitch damping against reduced frequency");
+    r.paragraph("The pitch-damping sum Cm_q + Cm_alphadot (per unit q D / V) from a free oscillation without "
+                "artificial damping (the swing's decay) and from a forced one at the free run's frequency and "
+                "swing (the moment's out-of-phase part), and the forced one again with twice the pseudo-time iterations "
+                "a step; a negative sum damps the motion: dynamically stable in pitch.",
+                "subtitle");
+    r.table({"mesh", "k = omega D / V", "half swing [deg]", "Cm_alpha free", "Cm_alpha forced", "sum free",
+             "sum forced", "sum forced, twice the iterations", "|free - forced| [%]", "stable"},
+            damping);
   }
   // Each check with its threshold, what it measured, and its plots.
   const auto plots = verify_plots(dir, results);
