@@ -341,7 +341,7 @@ json report_verify(const fs::path& dir) {
     r.table({"mesh", "method", "trim [deg]", "iterations", "cell updates", "wall time [s]"}, to_trim);
   }
   // The pitch-damping checks' derivatives against reduced frequency (stable: the better-converged
-  // forced sum is negative).
+  // forced sum is negative, where doubling the iterations moved it within the check's tolerance).
   std::vector<std::vector<std::string>> damping;
   auto stable = [](double sum) { return std::isnan(sum) ? std::string("-") : sum < 0 ? std::string("yes") : std::string("no"); };
   for (const auto& [name, j] : results) {
@@ -354,7 +354,9 @@ json report_verify(const fs::path& dir) {
                          sig(number(free, "pitch_damping_sum"), 4), sig(number(forced, "pitch_damping_sum"), 4),
                          sig(number(at(f, "forced_twice_the_inner_iterations"), "pitch_damping_sum"), 4),
                          fixed(100 * number(f, "relative_difference"), 1),
-                         stable(number(at(f, "forced_twice_the_inner_iterations"), "pitch_damping_sum"))});
+                         number(f, "inner_iterations_change") > number(j, "tolerance")
+                             ? std::string("not converged")
+                             : stable(number(at(f, "forced_twice_the_inner_iterations"), "pitch_damping_sum"))});
     }
   }
   if (!damping.empty()) {
@@ -362,7 +364,8 @@ json report_verify(const fs::path& dir) {
     r.paragraph("The pitch-damping sum Cm_q + Cm_alphadot (per unit q D / V) from a free oscillation without "
                 "artificial damping (the swing's decay) and from a forced one at the free run's frequency and "
                 "swing (the moment's out-of-phase part), and the forced one again with twice the pseudo-time iterations "
-                "a step; a negative sum damps the motion: dynamically stable in pitch.",
+                "a step; a negative sum damps the motion: dynamically stable in pitch (not converged: the doubled "
+                "iterations moved the sum by more than the check's tolerance).",
                 "subtitle");
     r.table({"mesh", "k = omega D / V", "half swing [deg]", "Cm_alpha free", "Cm_alpha forced", "sum free",
              "sum forced", "sum forced, twice the iterations", "|free - forced| [%]", "stable"},
