@@ -354,7 +354,8 @@ void run_motion(const io::Case& c, flow::Residual& residual, mesh::TetMesh& m, s
     s["status"] = "complete";
     if (c.dynamics.mode == "free" && !met && !cycling) {
       s["status"] = "incomplete";
-      s["reason"] = std::string(band ? "settling band" : "trim criterion (eq. 13)") + " not met in dynamics.max_steps";
+      s["reason"] = std::string(band ? "settling band" : fit ? "fitted-oscillator criterion" : "trim criterion (eq. 13)") +
+                    " not met in dynamics.max_steps";
     }
     if (u.stopped_by == "interrupted") {
       s["status"] = "interrupted";

@@ -91,11 +91,12 @@ nlohmann::ordered_json trim_solver(const Options& opt) {
                      {"seconds", r.seconds}});
   }
   // Beyond the coarse mesh, the free oscillations on the same mesh for the time-to-trim table: note
-  // case 3 (the note's damping, the settling band) and with critical damping and the fitted
-  // oscillator (cases/note_case3_critical.json). Measured, not checked.
+  // case 3 (the note's damping, the settling band), the same stopped by the fitted oscillator
+  // (cases/note_case3_fit.json), and with critical damping and that criterion
+  // (cases/note_case3_critical.json). Measured, not checked.
   nlohmann::ordered_json free_runs = nlohmann::ordered_json::array();
   if (level != "coarse") {
-    for (const char* name : {"note_case3.json", "note_case3_critical.json"}) {
+    for (const char* name : {"note_case3.json", "note_case3_fit.json", "note_case3_critical.json"}) {
       nlohmann::json j = validation_case_json(name);
       j.merge_patch({{"mesh", {{"level", level}}}, {"dynamics", {{"checkpoint_every", 0}, {"fields_every", 0}}}});
       nlohmann::ordered_json damping;
