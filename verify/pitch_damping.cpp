@@ -28,13 +28,12 @@ namespace ft::verify {
 namespace {
 
 // The run's motion history, step by step (the start, t = 0, excluded as in history_motion.csv).
-dynamics::MotionHistory run_motion(const mesh::TetMesh& m, const std::vector<flow::State>& start, const io::Case& c,
-                                   run::UnsteadyResult& result) {
+dynamics::MotionHistory run_motion(const mesh::TetMesh& m, const std::vector<flow::State>& start, const io::Case& c) {
   mesh::TetMesh moving = m;
   flow::Residual residual(moving, run::flow_config_from_case(c));
   std::vector<flow::State> q = start;
   dynamics::MotionHistory h;
-  result = run::run_unsteady(residual, moving, q, c, [&](const run::UnsteadyRow& r) {
+  run::run_unsteady(residual, moving, q, c, [&](const run::UnsteadyRow& r) {
     h.t.push_back(r.t), h.alpha_deg.push_back(r.alpha_deg), h.omega.push_back(r.omega), h.cm.push_back(r.cm);
   });
   return h;
@@ -94,8 +93,7 @@ nlohmann::ordered_json pitch_damping(const Options& opt) {
                                                  {"max_steps", periods * steps_per_period}, {"trim_criterion", "band"},
                                                  {"trim_band_time", 10 * periods * 2 * M_PI / omega}}}},
                                   "free at k " + std::to_string(k));
-    run::UnsteadyResult uf;
-    const nlohmann::ordered_json free = dynamics::pitch_derivatives(run_motion(m, q_release, cf, uf), cf);
+    const nlohmann::ordered_json free = dynamics::pitch_derivatives(run_motion(m, q_release, cf), cf);
     nlohmann::ordered_json row{{"k_target", k}, {"inertia", inertia}, {"free", free}};
     const double w_free = number_or_nan(free, "damped_frequency"), swing = number_or_nan(free, "half_swing_deg");
     bool agree = false;
@@ -108,8 +106,7 @@ nlohmann::ordered_json pitch_damping(const Options& opt) {
                                                      {"time_step", step_forced}, {"inner_iterations", inner},
                                                      {"max_steps", periods * steps_per_period}}}},
                                       "forced at k " + std::to_string(k));
-        run::UnsteadyResult up;
-        return dynamics::pitch_derivatives(run_motion(m, q_trim, cp, up), cp);
+        return dynamics::pitch_derivatives(run_motion(m, q_trim, cp), cp);
       };
       const nlohmann::ordered_json forced = forced_run(inner), forced_twice = forced_run(2 * inner);
       row["forced"] = forced;

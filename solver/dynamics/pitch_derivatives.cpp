@@ -33,17 +33,17 @@ nlohmann::ordered_json pitch_derivatives(const MotionHistory& h, const io::Case&
     const double w = c.dynamics.prescribed_omega, period = 2 * M_PI / w;
     const long whole = long(std::floor(h.t.back() / period + 1e-9));
     if (whole < 2) return none("fewer than two whole periods of the prescribed motion");
-    std::vector<double> a, o, m, deg;
+    std::vector<double> a, o, m;
     for (size_t i = 0; i < n; ++i)
       if (h.t[i] >= period * (1 - 1e-9) && h.t[i] <= whole * period * (1 + 1e-9))
-        a.push_back(h.alpha_deg[i] * kDeg), o.push_back(h.omega[i]), m.push_back(h.cm[i]), deg.push_back(h.alpha_deg[i]);
+        a.push_back(h.alpha_deg[i] * kDeg), o.push_back(h.omega[i]), m.push_back(h.cm[i]);
     const MomentFit f = fit_moment(a, o, m);
     if (!f.ok) return none("the moment fit failed");
     double mean = 0;
-    for (const double x : deg) mean += x / double(deg.size());
+    for (const double x : a) mean += x / double(a.size());
     out["method"] = "forced oscillation: Cm = Cm_0 + Cm_alpha alpha + Cm_omega omega over periods 2.." + std::to_string(whole);
     out["reduced_frequency"] = w / speed;
-    out["half_swing_deg"] = half_swing(deg, mean);
+    out["half_swing_deg"] = half_swing(a, mean) / kDeg;
     out["cm_alpha_per_rad"] = f.cm_alpha;
     out["pitch_damping_sum"] = f.cm_omega * speed;
     out["cm_zero_alpha"] = f.cm0;
