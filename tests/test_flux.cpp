@@ -132,14 +132,16 @@ TEST(Flux, AStateWhosePressureIsLostToRoundOffIsNotAdmissible) {
   const Primitive w{0.0268, Vec3(0.96, -0.10, 0.12), 1e-4};
   State q = gas.conserved(w);
   EXPECT_TRUE(gas.admissible(q));
-  EXPECT_TRUE(gas.admissible(w.rho, w.p, w.u.squaredNorm()));
+  const GasConstants constants(gas);
+  EXPECT_TRUE(constants.admissible({w.rho, w.u.x(), w.u.y(), w.u.z(), w.p}));
   // The same density and momentum with the internal energy cut to 1e-14 of the total.
   const double kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
   State thin = q;
   thin[4] = kinetic * (1 + 1e-14);
   EXPECT_GT(gas.pressure(thin), 0.0);  // positive, by round-off only
   EXPECT_FALSE(gas.admissible(thin));
-  EXPECT_FALSE(gas.admissible(w.rho, 1e-17, w.u.squaredNorm()));
+  EXPECT_FALSE(constants.admissible({w.rho, w.u.x(), w.u.y(), w.u.z(), 1e-17}));
+  EXPECT_FALSE(constants.admissible({w.rho, w.u.x(), std::nan(""), w.u.z(), w.p}));
   State with_nan = q;
   with_nan[2] = std::nan("");
   EXPECT_FALSE(gas.admissible(with_nan));

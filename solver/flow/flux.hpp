@@ -37,4 +37,77 @@ FluxScheme flux_scheme_from_name(const std::string& name);  // "van_leer" | "ste
 State split_flux(FluxScheme scheme, const Gas& gas, const State& ql, const State& qr,
                  const Vec3& n, double a_t);
 
+// The same fluxes of primitive states (rho, u, v, w, p), inline: the residual reconstructs
+// primitive values and evaluates these at every face, and a conversion to conserved variables
+// and back would cost two divisions a side. sgn +1: F+, -1: F-.
+namespace kernel {
+
+inline State ale_flux(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t) {
+  const double p = w[4], ub = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t;
+  const double mass = ub * w[0];
+  const double energy = p * g.inv_gm1 + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+  return {mass, mass * w[1] + p * n.x(), mass * w[2] + p * n.y(), mass * w[3] + p * n.z(),
+          ub * (energy + p) + p * a_t};
+}
+
+inline State van_leer(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t, double sgn) {
+  const double rho = w[0], p = w[4];
+  const double c = std::sqrt(g.gamma * p / rho);
+  const double ub = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t;
+  const double m = ub / c;
+  if (sgn * m >= 1.0) return ale_flux(g, w, n, a_t);
+  if (sgn * m <= -1.0) return {0, 0, 0, 0, 0};
+  const double m1 = m + sgn;
+  const double fm = 0.25 * sgn * rho * c * m1 * m1;
+  const double ps = 0.25 * p * m1 * m1 * (2.0 - sgn * m);
+  const double h = g.gm1 * ub + sgn * 2.0 * c;
+  const double u2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+  const double energy = fm * (h * h * g.inv_2_g2m1 + 0.5 * (u2 - ub * ub)) + a_t * ps;
+  return {fm, fm * w[1] + ps * n.x(), fm * w[2] + ps * n.y(), fm * w[3] + ps * n.z(), energy};
+}
+
+// Steger-Warming with eigenvalues l1 = Ubar, l4 = Ubar + c, l5 = Ubar - c, split to `sgn`.
+inline State steger_warming(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t, double sgn) {
+  const double rho = w[0], p = w[4];
+  const Vec3 u(w[1], w[2], w[3]);
+  const double c = std::sqrt(g.gamma * p / rho);
+  const double ub = u.dot(n) - a_t;
+  auto split = [sgn](double l) { return 0.5 * (l + sgn * std::abs(l)); };
+  const double l1 = split(ub), l4 = split(ub + c), l5 = split(ub - c);
+  const double k = 0.5 * rho / g.gamma;
+  const Vec3 up = u + c * n, um = u - c * n;
+  const double mass = k * (2.0 * g.gm1 * l1 + l4 + l5);
+  const Vec3 mom = k * (2.0 * g.gm1 * l1 * u + l4 * up + l5 * um);
+  const double energy = k * (g.gm1 * l1 * u.squaredNorm() + 0.5 * l4 * up.squaredNorm() +
+                             0.5 * l5 * um.squaredNorm() + 0.5 * (3.0 - g.gamma) * (l4 + l5) * c * c * g.inv_gm1);
+  return {mass, mom.x(), mom.y(), mom.z(), energy};
+}
+
+// ale_flux_jacobian_times with the state's 1 / rho, velocity and pressure given (an implicit sweep
+// visits each cell from each of its faces).
+inline State ale_flux_jacobian_times(const GasConstants& g, const State& q, double inv_rho, const Vec3& u, double p,
+                                     const Vec3& n, double a_t, const State& dq) {
+  const double un = u.dot(n), ub = un - a_t;
+  const Vec3 dm(dq[1], dq[2], dq[3]);
+  const double dub = (dm.dot(n) - un * dq[0]) * inv_rho;
+  const double dp = g.gm1 * (dq[4] - u.dot(dm) + 0.5 * u.squaredNorm() * dq[0]);
+  State out;
+  for (int k = 0; k < 5; ++k) out[k] = dub * q[k] + ub * dq[k];
+  out[1] += dp * n.x();
+  out[2] += dp * n.y();
+  out[3] += dp * n.z();
+  out[4] += dp * un + p * dub;
+  return out;
+}
+
+inline State split_flux(FluxScheme scheme, const GasConstants& g, const PrimitiveArray& wl,
+                        const PrimitiveArray& wr, const Vec3& n, double a_t) {
+  const bool vl = scheme == FluxScheme::VanLeer;
+  const State fp = vl ? van_leer(g, wl, n, a_t, +1.0) : steger_warming(g, wl, n, a_t, +1.0);
+  const State fm = vl ? van_leer(g, wr, n, a_t, -1.0) : steger_warming(g, wr, n, a_t, -1.0);
+  return {fp[0] + fm[0], fp[1] + fm[1], fp[2] + fm[2], fp[3] + fm[3], fp[4] + fm[4]};
+}
+
+}  // namespace kernel
+
 }  // namespace ft::flow

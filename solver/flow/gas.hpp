@@ -49,11 +49,35 @@ struct Gas {
     const double internal = q[4] - 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
     return internal > 0.0 && internal > kMinInternalEnergyFraction * q[4];
   }
-  // The same for primitive values (rho, p and |u|^2).
-  bool admissible(double rho, double p, double u2) const {
-    if (!(rho > 0.0) || !(p > 0.0)) return false;
-    const double internal = p / (gamma - 1.0);
-    return internal > kMinInternalEnergyFraction * (internal + 0.5 * rho * u2);
+};
+
+using PrimitiveArray = std::array<double, 5>;  // rho, u, v, w, p
+
+// One division per state: the face loops convert millions of them per residual.
+inline PrimitiveArray to_primitive(const Gas& gas, const State& q) {
+  const double inv_rho = 1.0 / q[0];
+  const double u = q[1] * inv_rho, v = q[2] * inv_rho, w = q[3] * inv_rho;
+  return {q[0], u, v, w, (gas.gamma - 1.0) * (q[4] - 0.5 * (q[1] * u + q[2] * v + q[3] * w))};
+}
+inline State to_conserved(const Gas& gas, const PrimitiveArray& w) {
+  return {w[0], w[0] * w[1], w[0] * w[2], w[0] * w[3],
+          w[4] / (gas.gamma - 1.0) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3])};
+}
+
+// The constants of a gas that the face loops use, divided out once: in a loop that stores
+// doubles the compiler cannot keep gamma in a register (a store might change it), and would
+// recompute 1 / (gamma - 1) at every face.
+struct GasConstants {
+  double gamma, gm1, inv_gm1, inv_2_g2m1;  // gamma, gamma - 1, 1 / (gamma - 1), 1 / (2 (gamma^2 - 1))
+  explicit GasConstants(const Gas& gas)
+      : gamma(gas.gamma), gm1(gas.gamma - 1.0), inv_gm1(1.0 / (gas.gamma - 1.0)),
+        inv_2_g2m1(1.0 / (2.0 * (gas.gamma * gas.gamma - 1.0))) {}
+  // Gas::admissible for primitive values (a finite velocity included), without its division.
+  bool admissible(const PrimitiveArray& w) const {
+    if (!(w[0] > 0.0) || !(w[4] > 0.0)) return false;
+    const double u2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+    const double internal = w[4] * inv_gm1;
+    return std::isfinite(u2) && internal > Gas::kMinInternalEnergyFraction * (internal + 0.5 * w[0] * u2);
   }
 };
 

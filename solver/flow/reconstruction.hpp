@@ -56,26 +56,38 @@
 
 namespace ft::flow {
 
-using PrimitiveArray = std::array<double, 5>;  // rho, u, v, w, p
-
-inline PrimitiveArray to_primitive(const Gas& gas, const State& q) {
-  const double rho = q[0];
-  return {rho, q[1] / rho, q[2] / rho, q[3] / rho, gas.pressure(q)};
-}
-inline State to_conserved(const Gas& gas, const PrimitiveArray& w) {
-  return {w[0], w[0] * w[1], w[0] * w[2], w[0] * w[3],
-          w[4] / (gas.gamma - 1.0) + 0.5 * w[0] * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3])};
-}
 inline double minmod(double x, double y) {
   return 0.5 * ((x > 0) - (x < 0) + (y > 0) - (y < 0)) * std::min(std::abs(x), std::abs(y));
 }
 // Limited increment of Venkatakrishnan's limiter (above): delta the unlimited increment, diff the
 // difference to the neighbour, eps2 = (K h)^3 s^2.
-inline double venkatakrishnan(double delta, double diff, double eps2) {
-  if (delta == 0.0) return 0.0;
+// Its factor phi (delta != 0) as numerator and denominator (den > 0).
+inline void venkatakrishnan_fraction(double delta, double diff, double eps2, double& num, double& den) {
   const double dp = diff * delta > 0.0 ? diff : 0.0, dm = delta;
-  return (dp * dp + 2.0 * dp * dm + eps2) / (dp * dp + 2.0 * dm * dm + dp * dm + eps2) * dm;
+  num = dp * dp + 2.0 * dp * dm + eps2;
+  den = dp * dp + 2.0 * dm * dm + dp * dm + eps2;
 }
+inline double venkatakrishnan_factor(double delta, double diff, double eps2) {
+  double num, den;
+  venkatakrishnan_fraction(delta, diff, eps2, num, den);
+  return num / den;
+}
+inline double venkatakrishnan(double delta, double diff, double eps2) {
+  return delta == 0.0 ? 0.0 : venkatakrishnan_factor(delta, diff, eps2) * delta;
+}
+
+// The smallest of fractions num / den (den > 0, starting from 1), compared by cross-multiplication:
+// one division at the end instead of one per fraction. A NaN fraction is never taken (as
+// std::min(phi, NaN) keeps phi).
+struct SmallestFraction {
+  double num = 1.0, den = 1.0;
+  void add(double n, double d) {  // (selects rather than branches: the outcome is unpredictable)
+    const bool smaller = n * den < num * d;
+    num = smaller ? n : num;
+    den = smaller ? d : den;
+  }
+  double value() const { return num / den; }
+};
 
 // Differentiable stand-ins for the cell-scope limiter's switches (FlowConfig::smooth_limiter).
 // The sharp limiter's minima and maxima switch from one neighbour or face to another as the state

@@ -21,19 +21,26 @@ int32_t wall_tag(const FlowConfig& c) {
 }  // namespace
 
 Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
-    : mesh_(mesh), config_(std::move(config)), q_inf_(config_.free_stream.state()),
-      eps_inf_(internal_energy_fraction(config_.gas, to_primitive(config_.gas, q_inf_))), rho_inf_(q_inf_[0]),
+    : mesh_(mesh), config_(std::move(config)), gas_constants_(config_.gas),
+      w_inf_(to_primitive(config_.gas, config_.free_stream.state())),
+      eps_inf_(internal_energy_fraction(config_.gas, w_inf_)), rho_inf_(w_inf_[0]),
       face_flux_(size_t(mesh.n_faces())), owner_local_(size_t(mesh.n_faces())),
       neighbour_local_(size_t(mesh.n_faces()), -1), nodal_(mesh, wall_tag(config_)) {
+  cell_neighbour_.resize(size_t(mesh.n_cells()));
+  face_sign_.resize(size_t(mesh.n_cells()));
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
     for (int k = 0; k < 4; ++k) {
       const mesh::Index f = mesh.cell_faces[c][k];
-      (mesh.face_owner[f] == c ? owner_local_ : neighbour_local_)[f] = int8_t(k);
+      const bool owner = mesh.face_owner[f] == c;
+      (owner ? owner_local_ : neighbour_local_)[f] = int8_t(k);
+      const mesh::Index j = owner ? mesh.face_neighbour[f] : mesh.face_owner[f];
+      cell_neighbour_[c][k] = j >= 0 ? j : -1 - f;
+      face_sign_[c][k] = owner ? 1.0 : -1.0;
     }
   set_order(config_.order);
   {
     const double k3 = config_.limiter_k * config_.limiter_k * config_.limiter_k;
-    const double rho = q_inf_[0], u = config_.free_stream.speed(), p = config_.free_stream.pressure();
+    const double rho = w_inf_[0], u = config_.free_stream.speed(), p = config_.free_stream.pressure();
     eps_scale2_ = {k3 * rho * rho, k3 * u * u, k3 * u * u, k3 * u * u, k3 * p * p};
     scale_ = {rho, u, u, u, p};
   }
@@ -90,7 +97,7 @@ void Residual::set_order(int order) {
   if (order == 2) {
     cell_w_.resize(size_t(mesh_.n_cells()));
     fade_.resize(size_t(mesh_.n_cells()));
-    if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells()));
+    if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells())), cell_face_w_.resize(size_t(mesh_.n_cells()));
     node_w_.resize(size_t(mesh_.n_nodes()));
   }
 }
@@ -122,14 +129,23 @@ void Residual::prepare(const std::vector<State>& q) {
     config_.smooth_limiter ? limit_cells_smooth() : limit_cells();
 }
 
-Vec3 Residual::increment_velocity(mesh::Index c, int k) const {
-  return {increment(c, k, 1), increment(c, k, 2), increment(c, k, 3)};
+namespace {
+// eq. (9) for local face k of a tetrahedron whose nodal values are p[0..3]: the face's nodes are
+// the three other than k.
+PrimitiveArray face_increment(const PrimitiveArray* const p[4], int k) {
+  constexpr double kThird = 1.0 / 3.0;
+  const PrimitiveArray &p1 = *p[(k + 1) & 3], &p2 = *p[(k + 2) & 3], &p3 = *p[(k + 3) & 3], &p4 = *p[k];
+  PrimitiveArray delta;
+  for (int v = 0; v < 5; ++v) delta[v] = 0.25 * ((p1[v] + p2[v] + p3[v]) * kThird - p4[v]);
+  return delta;
 }
+Vec3 velocity_part(const PrimitiveArray& w) { return {w[1], w[2], w[3]}; }
+}  // namespace
 
-double Residual::increment(mesh::Index c, int k, int v) const {
+inline PrimitiveArray Residual::increments(mesh::Index c, int k) const {
   const auto& t = mesh_.cell_nodes[c];
-  return ((node_w_[t[(k + 1) & 3]][v] + node_w_[t[(k + 2) & 3]][v] + node_w_[t[(k + 3) & 3]][v]) / 3.0 -
-          node_w_[t[k]][v]) / 4.0;  // eq. (9)
+  const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
+  return face_increment(p, k);
 }
 
 double Residual::epsilon2(int v, mesh::Index c, double local_min) const {
@@ -147,7 +163,15 @@ double Residual::limited_increment(double delta, double bound, int v, mesh::Inde
 }
 
 void Residual::limit_cells() {
-  const bool vector = config_.vector_limiter;
+  const bool vector = config_.vector_limiter, venkatakrishnan = config_.limiter == Limiter::Venkatakrishnan;
+  if (vector)
+    venkatakrishnan ? limit_cells_sharp<true, true>() : limit_cells_sharp<true, false>();
+  else
+    venkatakrishnan ? limit_cells_sharp<false, true>() : limit_cells_sharp<false, false>();
+}
+
+template <bool kVector, bool kVenkatakrishnan>
+void Residual::limit_cells_sharp() {
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
     const PrimitiveArray& wc = cell_w_[c];
@@ -156,25 +180,56 @@ void Residual::limit_cells() {
     for (int k = 0; k < 4; ++k) {
       const PrimitiveArray w = neighbour_w(c, k);
       for (int v = 0; v < 5; ++v) lo[v] = std::min(lo[v], w[v]), hi[v] = std::max(hi[v], w[v]);
-      if (vector) radius = std::max(radius, velocity_difference(w, wc).norm());
+      if (kVector) radius = std::max(radius, velocity_difference(w, wc).norm());
     }
-    PrimitiveArray phi{1, 1, 1, 1, 1};
-    for (int k = 0; k < 4; ++k) {
-      for (int v = 0; v < 5; ++v) {
-        if (vector && v >= 1 && v <= 3) continue;
-        const double delta = increment(c, k, v);
-        if (delta == 0.0) continue;
-        phi[v] = std::min(phi[v], limited_increment(delta, (delta > 0.0 ? hi[v] : lo[v]) - wc[v], v, c, lo[v]) / delta);
+    // Venkatakrishnan's eps^2, once per variable (the velocity's is its components').
+    PrimitiveArray eps2{};
+    if (kVenkatakrishnan)
+      for (int v = 0; v < 5; ++v) eps2[v] = epsilon2(v, c, lo[v]);
+    // eq. (9) on the four faces from one load of the four nodes.
+    const auto& t = mesh_.cell_nodes[c];
+    const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
+    std::array<PrimitiveArray, 4> delta;
+    for (int k = 0; k < 4; ++k) delta[k] = face_increment(p, k);
+    // The smallest of the faces' factors (the limited increment over delta), kept as a
+    // fraction: one division per variable instead of one per face. Each face is bounded by the
+    // neighbours' range on the side its increment points to, so the bound b has the increment's
+    // sign (or is 0) and Venkatakrishnan's fraction is (b^2 + 2 b d + eps^2) / (b^2 + 2 d^2 + b d
+    // + eps^2); a zero increment gives 1, which never lowers the smallest.
+    std::array<SmallestFraction, 5> smallest;
+    auto add = [&](double d, double b, int v) {
+      if (kVenkatakrishnan) {
+        const double b2 = b * b, bd = b * d;
+        smallest[v].add(b2 + 2.0 * bd + eps2[v], b2 + 2.0 * d * d + bd + eps2[v]);
+      } else if (d != 0.0) {
+        smallest[v].add(minmod(d, b) / d, 1.0);
       }
-      if (!vector) continue;
+    };
+    for (int k = 0; k < 4; ++k) {
+      const PrimitiveArray& d = delta[k];
+      for (int v = 0; v < 5; ++v) {
+        if (kVector && v >= 1 && v <= 3) continue;
+        add(d[v], (d[v] > 0.0 ? hi[v] : lo[v]) - wc[v], v);
+      }
+      if (!kVector) continue;
       // The velocity as one vector: its increment's length against the ball round u_c that holds
       // the neighbours' velocities, one factor for the three components (rotation-invariant).
-      const double length = increment_velocity(c, k).norm();
-      if (length > 0.0) phi[1] = std::min(phi[1], limited_increment(length, radius, 1, c, 0.0) / length);
+      const double length = velocity_part(d).norm();
+      if (length > 0.0) add(length, radius, 1);
     }
-    if (vector) phi[2] = phi[3] = phi[1];
-    cell_phi_[c] = phi;
+    PrimitiveArray phi;
+    for (int v = 0; v < 5; ++v) phi[v] = smallest[v].value();
+    if (kVector) phi[2] = phi[3] = phi[1];
+    store_cell_limited(c, phi, delta);
   }
+}
+
+void Residual::store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta) {
+  cell_phi_[c] = phi;
+  const PrimitiveArray& wc = cell_w_[c];
+  const double fade = fade_[c];
+  for (int k = 0; k < 4; ++k)
+    for (int v = 0; v < 5; ++v) cell_face_w_[c][k][v] = wc[v] + fade * (phi[v] * delta[k][v]);
 }
 
 void Residual::limit_cells_smooth() {
@@ -208,16 +263,17 @@ void Residual::limit_cells_smooth() {
         radius = k == 0 ? d : smooth_max(radius, d, width);
       }
     }
-    std::array<PrimitiveArray, 4> face_phi;
+    std::array<PrimitiveArray, 4> face_phi, delta;
     for (auto& p : face_phi) p.fill(1.0);
     for (int k = 0; k < 4; ++k) {
+      delta[k] = increments(c, k);
+      const PrimitiveArray& d = delta[k];
       for (int v = 0; v < 5; ++v) {
         if (vector && v >= 1 && v <= 3) continue;
-        const double delta = increment(c, k, v);
-        face_phi[k][v] = venkatakrishnan_factor_smooth(delta, hi[v] - wc[v], wc[v] - lo[v], eps2[v]);
+        face_phi[k][v] = venkatakrishnan_factor_smooth(d[v], hi[v] - wc[v], wc[v] - lo[v], eps2[v]);
       }
       if (!vector) continue;
-      const double length = increment_velocity(c, k).norm();
+      const double length = velocity_part(d).norm();
       face_phi[k][1] = length > 0.0 ? venkatakrishnan(length, radius, eps2[1]) / length : 1.0;
     }
     PrimitiveArray phi;
@@ -227,7 +283,7 @@ void Residual::limit_cells_smooth() {
       phi[v] = smooth_min_nonnegative(x, 4, kFaceFactorPower);
     }
     if (vector) phi[2] = phi[3] = phi[1];
-    cell_phi_[c] = phi;
+    store_cell_limited(c, phi, delta);
   }
 }
 
@@ -239,8 +295,16 @@ void Residual::freeze_limiter() {
 
 PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
                                     int side) const {
+  if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) {
+    if (freeze_state_ == Freeze::Recording) {
+      const PrimitiveArray delta = increments(c, k);
+      for (int v = 0; v < 5; ++v) phi_[2 * size_t(f) + side][v] = delta[v] != 0.0 ? float(cell_phi_[c][v]) : 1.0f;
+    }
+    return cell_face_w_[c][k];  // limit_cells
+  }
   const PrimitiveArray& wc = cell_w_[c];
   const double fade = fade_[c];
+  const PrimitiveArray delta = increments(c, k);
   // Face scope, the velocity as one vector: its increment's length against the part of the
   // difference to the neighbour along it (eqs. 10-12 for the component along the increment;
   // rotation-invariant), one factor for the three components.
@@ -248,34 +312,31 @@ PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& 
   const bool face_vector = config_.vector_limiter && !config_.cell_limiter && config_.limiter != Limiter::None &&
                            freeze_state_ != Freeze::Frozen;
   if (face_vector) {
-    const Vec3 d = increment_velocity(c, k);
+    const Vec3 d = velocity_part(delta);
     const double length = d.norm();
     if (length > 0.0) velocity_phi = limited_increment(length, velocity_difference(w_other, wc).dot(d) / length, 1, c, 0.0) / length;
   }
   PrimitiveArray out;
   for (int v = 0; v < 5; ++v) {
-    const double delta = increment(c, k, v);
     if (config_.limiter == Limiter::None) {
-      out[v] = wc[v] + fade * delta;
+      out[v] = wc[v] + fade * delta[v];
     } else if (freeze_state_ == Freeze::Frozen) {
-      out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta;
+      out[v] = wc[v] + fade * double(phi_[2 * size_t(f) + side][v]) * delta[v];
     } else {
-      const double limited = config_.cell_limiter                    ? cell_phi_[c][v] * delta
-                             : face_vector && v >= 1 && v <= 3       ? velocity_phi * delta
-                                                                     : limited_increment(delta, w_other[v] - wc[v], v, c,
-                                                                                         std::min(wc[v], w_other[v]));  // eqs. (10)-(12)
+      const double limited = face_vector && v >= 1 && v <= 3 ? velocity_phi * delta[v]
+                                                             : limited_increment(delta[v], w_other[v] - wc[v], v, c,
+                                                                                 std::min(wc[v], w_other[v]));  // eqs. (10)-(12)
       out[v] = wc[v] + fade * limited;
       if (freeze_state_ == Freeze::Recording)
-        phi_[2 * size_t(f) + side][v] = delta != 0.0 ? float(limited / delta) : 1.0f;
+        phi_[2 * size_t(f) + side][v] = delta[v] != 0.0 ? float(limited / delta[v]) : 1.0f;
     }
   }
   return out;
 }
 
 PrimitiveArray Residual::neighbour_w(mesh::Index c, int k) const {
-  const mesh::Index f = mesh_.cell_faces[c][k];
-  const mesh::Index j = mesh_.face_owner[f] == c ? mesh_.face_neighbour[f] : mesh_.face_owner[f];
-  return j >= 0 ? cell_w_[j] : boundary_neighbour(f);
+  const mesh::Index j = cell_neighbour_[c][k];
+  return j >= 0 ? cell_w_[j] : boundary_neighbour(-1 - j);
 }
 
 PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
@@ -285,59 +346,56 @@ PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
   return out;
 }
 
-bool Residual::face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const {
+bool Residual::face_states(mesh::Index f, const std::vector<State>& q, PrimitiveArray& wl, PrimitiveArray& wr) const {
   const mesh::Index o = mesh_.face_owner[f], nb = mesh_.face_neighbour[f];
+  const Gas& gas = config_.gas;
   if (first_order_count_ > 0) {
     const char kind = std::max<char>(first_order_cell_[o], nb >= 0 ? first_order_cell_[nb] : char(kSecondOrder));
     if (kind != kSecondOrder) {
       const std::vector<State>& base = kind == kFallback ? *fallback_base_ : q;
-      ql = base[o];
-      if (nb >= 0) qr = base[nb];
+      wl = to_primitive(gas, base[o]);
+      if (nb >= 0) wr = to_primitive(gas, base[nb]);
       return config_.order == 1;
     }
   }
   if (config_.order == 1) {
-    ql = q[o];
-    if (nb >= 0) qr = q[nb];
+    wl = to_primitive(gas, q[o]);
+    if (nb >= 0) wr = to_primitive(gas, q[nb]);
     return true;
   }
   const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
-  // A face state must be physical (Gas::admissible: also finite, and a pressure above round-off).
-  auto physical = [this](const PrimitiveArray& w) {
-    return std::isfinite(w[1] + w[2] + w[3]) && config_.gas.admissible(w[0], w[4], w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
-  };
-  PrimitiveArray wl = face_value(o, owner_local_[f], other, f, 0);
-  bool ok = physical(wl);
-  PrimitiveArray wr{};
+  // A face state must be physical (GasConstants::admissible: also finite, and a pressure above
+  // round-off).
+  wl = face_value(o, owner_local_[f], other, f, 0);
+  bool ok = gas_constants_.admissible(wl);
   if (nb >= 0) {
     wr = face_value(nb, neighbour_local_[f], cell_w_[o], f, 1);
-    ok = ok && physical(wr);
+    ok = ok && gas_constants_.admissible(wr);
   }
   if (!ok) {  // keep the face states physical: first order here
-    ql = q[o];
-    if (nb >= 0) qr = q[nb];
+    wl = to_primitive(gas, q[o]);
+    if (nb >= 0) wr = to_primitive(gas, q[nb]);
     return false;
   }
   if (body_turned_) {  // back from the body's axes
     turn_velocity(body_rotation_, wl);
     if (nb >= 0) turn_velocity(body_rotation_, wr);
   }
-  ql = to_conserved(config_.gas, wl);
-  if (nb >= 0) qr = to_conserved(config_.gas, wr);
   return true;
 }
 
-State Residual::boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const {
+State Residual::boundary_flux(mesh::Index f, const PrimitiveArray& wi, const Vec3& n, double a_t) const {
   const int32_t tag = mesh_.boundary_tag[f - mesh_.n_interior_faces];
   switch (config_.boundary[tag]) {
     case BoundaryKind::SlipWall: {
-      const double p = config_.gas.pressure(qi);
+      const double p = wi[4];
       return {0.0, p * n.x(), p * n.y(), p * n.z(), p * a_t};
     }
     case BoundaryKind::FarField:
-      return split_flux(config_.scheme, config_.gas, qi, q_inf_, n, a_t);
+      return kernel::split_flux(config_.scheme, gas_constants_, wi, w_inf_, n, a_t);
     case BoundaryKind::Exact:
-      return split_flux(config_.scheme, config_.gas, qi, config_.exact(mesh_.face_centroid[f]), n, a_t);
+      return kernel::split_flux(config_.scheme, gas_constants_, wi,
+                                to_primitive(config_.gas, config_.exact(mesh_.face_centroid[f])), n, a_t);
   }
   return {};
 }
@@ -349,24 +407,26 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
   const bool moving = !face_speed.empty();
   if (config_.order == 2) prepare(q);
   long fallbacks = 0;
+  const GasConstants gas = gas_constants_;  // (in registers: the loop's stores might alias members)
+  const FluxScheme scheme = config_.scheme;
 #pragma omp parallel
   {
 #pragma omp for schedule(static) reduction(+ : fallbacks)
     for (mesh::Index f = 0; f < nf; ++f) {
       const double area = m.face_area[f].norm();
-      const Vec3 n = m.face_area[f] / area;
+      const Vec3 n = m.face_area[f] * (1.0 / area);
       const double a_t = moving ? face_speed[f] : 0.0;
-      State ql, qr;
-      if (!face_states(f, q, ql, qr)) ++fallbacks;
-      const State flux = f < ni ? split_flux(config_.scheme, config_.gas, ql, qr, n, a_t)
-                                : boundary_flux(f, ql, n, a_t);
+      PrimitiveArray wl, wr;
+      if (!face_states(f, q, wl, wr)) ++fallbacks;
+      const State flux = f < ni ? kernel::split_flux(scheme, gas, wl, wr, n, a_t) : boundary_flux(f, wl, n, a_t);
       for (int k = 0; k < 5; ++k) face_flux_[f][k] = flux[k] * area;
     }
 #pragma omp for schedule(static)
     for (mesh::Index c = 0; c < nc; ++c) {
       State sum{0, 0, 0, 0, 0};
-      for (mesh::Index f : m.cell_faces[c]) {
-        const double sign = m.face_owner[f] == c ? 1.0 : -1.0;
+      for (int j = 0; j < 4; ++j) {
+        const mesh::Index f = m.cell_faces[c][j];
+        const double sign = face_sign_[c][j];
         for (int k = 0; k < 5; ++k) sum[k] += sign * face_flux_[f][k];
       }
       if (!source_volume_.empty())
@@ -376,6 +436,31 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
   }
   fallbacks_ = fallbacks;
   if (freeze_state_ == Freeze::Recording && config_.order == 2) freeze_state_ = Freeze::Frozen;
+}
+
+double Residual::streamed_bytes() const {
+  const double nc = mesh_.n_cells(), nf = mesh_.n_faces(), nn = mesh_.n_nodes(),
+               stencil = double(mesh_.node_cells.size());
+  constexpr double kState = sizeof(State), kIndex = sizeof(mesh::Index);
+  // Face loop: normals, owner and neighbour, the flux out; gather: each cell's faces, their
+  // owners and fluxes, the residual out.
+  double bytes = nf * (sizeof(Vec3) + 2 * kIndex + kState) + nc * (4 * kIndex + kState) + nf * (kIndex + kState);
+  if (config_.order == 1) return bytes + nc * kState;  // the states, read by the face loop
+  const double cell_values = nc * sizeof(PrimitiveArray), node_values = nn * sizeof(PrimitiveArray);
+  bytes += nc * kState + cell_values + nc * sizeof(double);                              // prepare: q in, w and fade out
+  bytes += (nn + 1) * kIndex + stencil * (kIndex + sizeof(double)) + cell_values + node_values;  // nodal averages
+  bytes += nf * 2 * sizeof(int8_t) + cell_values;  // the face loop's local face indices and cell values
+  const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
+  if (cell_scope) {
+    // limit_cells: cell values, faces, neighbours, nodes, node values, fade, volume in; factors
+    // and the four face values out; the face loop reads those.
+    bytes += cell_values + nc * 4 * kIndex + nf * 2 * kIndex + nc * 4 * kIndex + node_values + 2 * nc * sizeof(double);
+    bytes += cell_values + 2 * 4 * cell_values;
+  } else {
+    bytes += nc * 4 * kIndex + node_values + nc * sizeof(double);  // cell nodes, node values, fade
+    if (config_.limiter == Limiter::Venkatakrishnan) bytes += nc * sizeof(double);  // the volume (eps)
+  }
+  return bytes;
 }
 
 void Residual::save(io::CheckpointWriter& w) const {
@@ -401,9 +486,9 @@ void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double
   p.resize(size_t(mesh_.n_boundary_faces()));
   if (config_.order == 2) prepare(q);
   for (mesh::Index f = ni; f < mesh_.n_faces(); ++f) {
-    State ql, unused;
-    face_states(f, q, ql, unused);
-    p[f - ni] = config_.gas.pressure(ql);
+    PrimitiveArray wl, unused;
+    face_states(f, q, wl, unused);
+    p[f - ni] = wl[4];
   }
 }
 

@@ -164,6 +164,10 @@ class Residual {
   void save(io::CheckpointWriter& w) const;
   void load(io::CheckpointReader& r);
 
+  // The bytes one evaluate() on a fixed mesh moves at least at the current settings: every array
+  // each of its passes streams, read once (and written once), the repeated reads of a gather
+  // not counted. Over the machine's memory bandwidth: the time no implementation can beat.
+  double streamed_bytes() const;
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }
   // The free stream turned to another angle of attack (the trim solver's update): the far-field
@@ -171,23 +175,28 @@ class Residual {
   // vacuum bounds take its speed only).
   void set_free_stream_alpha(double alpha_deg) {
     config_.free_stream.alpha_deg = alpha_deg;
-    q_inf_ = config_.free_stream.state();
+    w_inf_ = to_primitive(config_.gas, config_.free_stream.state());
   }
 
  private:
-  State boundary_flux(mesh::Index f, const State& qi, const Vec3& n, double a_t) const;
+  State boundary_flux(mesh::Index f, const PrimitiveArray& wi, const Vec3& n, double a_t) const;
   // Order 2: cell and nodal primitive values of q.
   void prepare(const std::vector<State>& q);
   // Reconstructed primitive state of cell c on its local face k, limited against w_other.
   PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
   PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
   PrimitiveArray neighbour_w(mesh::Index c, int k) const;  // across cell c's local face k
-  // The owner-side (and neighbour-side) face states; false if reconstruction fell back.
-  bool face_states(mesh::Index f, const std::vector<State>& q, State& ql, State& qr) const;
+  // Per cell and local face: the neighbour's index, or -1 - f at a boundary face f.
+  std::vector<std::array<mesh::Index, 4>> cell_neighbour_;
+  std::vector<std::array<float, 4>> face_sign_;  // per cell and local face: +1 out of its owner, -1 into it
+  // The owner-side (and neighbour-side) primitive face states, velocities in the mesh's axes;
+  // false if reconstruction fell back.
+  bool face_states(mesh::Index f, const std::vector<State>& q, PrimitiveArray& wl, PrimitiveArray& wr) const;
 
   const mesh::TetMesh& mesh_;
   FlowConfig config_;
-  State q_inf_;
+  GasConstants gas_constants_;
+  PrimitiveArray w_inf_;  // the free stream
   double eps_inf_;  // the free stream's internal-energy fraction
   double rho_inf_;  // the free stream's density
   std::vector<State> face_flux_;  // F . S of each face, out of its owner
@@ -204,9 +213,13 @@ class Residual {
   std::array<double, 5> scale_{};       // the free stream's s_v (FlowConfig::local_limiter_epsilon)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor
-  // The unlimited increment of eq. (9) of cell c on its local face k.
-  double increment(mesh::Index c, int k, int v) const;
-  Vec3 increment_velocity(mesh::Index c, int k) const;  // (increment of u, v, w)
+  // ... and the cell's four limited, faded face values (its local faces' order), written by the
+  // cell loop that has the increments at hand, so that the face loop only reads them.
+  std::vector<std::array<PrimitiveArray, 4>> cell_face_w_;
+  void store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta);
+  // The unlimited increments of eq. (9) of cell c on its local face k, all five variables from
+  // one load of the four nodes.
+  PrimitiveArray increments(mesh::Index c, int k) const;
   // eqs. (10)-(12) (minmod) or Venkatakrishnan's form, for variable v of cell c.
   // local_min: the smallest value of variable v among the cell and the neighbours that bound
   // it (FlowConfig::local_limiter_epsilon; unused for the velocity).
@@ -216,7 +229,9 @@ class Residual {
   static Vec3 velocity_difference(const PrimitiveArray& w, const PrimitiveArray& minus) {
     return {w[1] - minus[1], w[2] - minus[2], w[3] - minus[3]};
   }
-  void limit_cells();         // cell_phi_ from cell_w_ and node_w_
+  void limit_cells();         // cell_phi_ and cell_face_w_ from cell_w_ and node_w_
+  template <bool kVector, bool kVenkatakrishnan>
+  void limit_cells_sharp();   // limit_cells for one setting (no flag tested inside the loop)
   void limit_cells_smooth();  // the same with FlowConfig::smooth_limiter's switches
   std::vector<mesh::Index> exact_nodes_;           // nodes on BoundaryKind::Exact faces
   std::vector<PrimitiveArray> exact_node_values_;  // the exterior state there
