@@ -172,13 +172,13 @@ TEST(Motion, LuSgsNamesTheCellWhereANonFiniteResidualBegan) {
 }
 
 TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
-  auto drop = [](timestep::InnerSolver solver, double cfl, int threads, std::vector<flow::State>& q) {
+  auto drop = [](timestep::InnerSolver solver, double cfl, int threads, std::vector<flow::State>& q, int blocks = 1) {
     mesh::TetMesh m = box(6, 0.3);
     flow::FlowConfig cfg = uniform_stream();
     cfg.limiter = flow::Limiter::Venkatakrishnan;
     flow::Residual residual(m, cfg);
     motion::AleGeometry ale(m);
-    timestep::DualTime dual(residual, ale, {0.1, cfl, 10, 16.0, false, solver});
+    timestep::DualTime dual(residual, ale, {0.1, cfl, 10, 16.0, false, solver, blocks});
     q.resize(size_t(m.n_cells()));
     for (mesh::Index c = 0; c < m.n_cells(); ++c) {
       flow::Primitive w = cfg.free_stream.primitive();
@@ -200,6 +200,16 @@ TEST(Motion, LuSgsConvergesTheDualTimeIterations) {
   EXPECT_GT(lu, rk + 2.0) << "LU-SGS " << lu << " orders, RK4 " << rk;
   drop(timestep::InnerSolver::LuSgs, 100.0, 2, q2);
   EXPECT_EQ(q1, q2);  // the sweeps are serial: the same bits on any number of threads
+  // Four blocks sweeping on their own: the couplings across them are left out, so the
+  // iterations differ from the one sweep's, converge nearly as far, and give the same bits on
+  // one thread as on two.
+  std::vector<flow::State> b1, b2;
+  const double blocks = drop(timestep::InnerSolver::LuSgs, 100.0, 1, b1, 4);
+  drop(timestep::InnerSolver::LuSgs, 100.0, 2, b2, 4);
+  EXPECT_EQ(b1, b2);
+  EXPECT_NE(b1, q1);
+  EXPECT_GT(blocks, lu - 1.0) << "4 blocks " << blocks << " orders, one sweep " << lu;
+  EXPECT_GT(blocks, rk + 1.0) << "4 blocks " << blocks << " orders, RK4 " << rk;
 }
 
 // The BDF2 face speeds sum to the BDF2 volume derivative: sum_f a_t |S_f| over a cell equals

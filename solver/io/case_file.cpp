@@ -203,6 +203,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.steady.cm_tolerance = st["cm_tolerance"];
   c.steady.history_every = st["history_every"];
   c.steady.first_order_iterations = st["first_order_iterations"];
+  c.steady.lu_sgs_blocks = st["lu_sgs_blocks"];
   c.steady.freeze_limiter_after = st["freeze_limiter_after"];
   c.steady.release_held_after = st["release_held_after"];
   c.steady.solver = st["solver"];
@@ -219,6 +220,7 @@ Case from_resolved(const J& r, const std::string& source) {
   c.dynamics.time_integration = d["time_integration"];
   c.dynamics.time_step = d["time_step"];
   c.dynamics.inner_iterations = d["inner_iterations"];
+  c.dynamics.lu_sgs_blocks = d["lu_sgs_blocks"];
   c.dynamics.inner_cfl = d["inner_cfl"];
   c.dynamics.inner_orders = d["inner_orders"];
   c.dynamics.inner_limiter = d["inner_limiter"];

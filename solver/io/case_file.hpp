@@ -62,6 +62,7 @@ struct Case {
     long release_held_after;
     std::string solver;  // "rk4", "lu_sgs" or "newton"
     double cfl;          // 0: flow.cfl for rk4, 10 for lu_sgs
+    int lu_sgs_blocks;   // blocks of cells that sweep on their own (time/lu_sgs.hpp)
     std::string start_from;  // empty: solve the steady start
     double newton_after_orders, linear_tolerance;  // "newton": run/newton_krylov.hpp
     int linear_iterations;
@@ -77,6 +78,7 @@ struct Case {
     double inner_orders;
     std::string inner_limiter;
     std::string inner_solver;  // "lu_sgs" or "rk4"
+    int lu_sgs_blocks;         // as steady.lu_sgs_blocks, for the pseudo-time iterations
     int trim_window;
     double trim_rate_tol, trim_cm_tol;
     std::string trim_criterion;  // "eq13" or "band"

@@ -206,6 +206,11 @@ std::vector<SchemaKey> build() {
       num("steady.cm_tolerance", 1e-5, 0, 1, "Band of Cm over steady.cm_window", kExclusive),
       integer("steady.first_order_iterations", 300, 0, 100000000,
               "A second-order steady run starts with this many first-order iterations"),
+      integer("steady.lu_sgs_blocks", 1, 1, 4096,
+              "lu_sgs (and newton): contiguous blocks of cells whose Gauss-Seidel sweeps leave out the "
+              "couplings to the other blocks and run on all threads at once; 1: one sweep over all "
+              "cells, serial (the same bits on any number of threads either way; more blocks, a few "
+              "more iterations)"),
       integer("steady.freeze_limiter_after", 1500, 0, 100000000,
               "Iterations after which a second-order steady run freezes its limiter (0: never)"),
       integer("steady.release_held_after", 0, 0, 100000000,
@@ -249,6 +254,8 @@ std::vector<SchemaKey> build() {
       choice("dynamics.inner_solver", "rk4", {"lu_sgs", "rk4"},
              "dual_time: pseudo-time iterations by matrix-free LU-SGS (implicit, large pseudo-time steps) "
              "or by the four-stage scheme with local steps"),
+      integer("dynamics.lu_sgs_blocks", 1, 1, 4096,
+              "dual_time with lu_sgs: the blocks of steady.lu_sgs_blocks for the pseudo-time iterations"),
       num("dynamics.inner_cfl", 0.0, 0, 1e6,
           "dual_time: CFL number of the pseudo-time iterations (local steps; 0: flow.cfl for rk4, "
           "10 for lu_sgs)"),

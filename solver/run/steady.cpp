@@ -67,7 +67,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     return rk.near_vacuum(before) && rk.fix_vacuum(after);
   };
   if (lu_sgs) {
-    lu.emplace(residual);
+    lu.emplace(residual, c.steady.lu_sgs_blocks);
     if (newton_solver) newton.emplace(residual, *lu);
     r_lu.resize(q.size());
     dq.resize(q.size());

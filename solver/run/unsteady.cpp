@@ -14,8 +14,6 @@
 #include "flow/loads.hpp"
 #include "motion/ale_geometry.hpp"
 #include "motion/rigid_motion.hpp"
-#include "motion/spring_analogy.hpp"
-#include "time/dual_time.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::run {
@@ -35,6 +33,26 @@ nlohmann::ordered_json checkpoint_case(const std::string& path) {
   return j;
 }
 
+motion::SpringAnalogy spring_analogy(const mesh::TetMesh& m, const io::Case& c) {
+  return motion::SpringAnalogy(m, motion::spring_model_from_name(c.dynamics.spring_model), mesh::kBody,
+                               c.dynamics.spring_iterations, c.dynamics.stiffness_interval,
+                               {c.geometry.center_of_gravity, c.dynamics.rigid_core_radius});
+}
+
+timestep::DualTimeOptions dual_time_options(const io::Case& c) {
+  timestep::DualTimeOptions o;
+  o.dt = c.dynamics.time_step;
+  o.solver = timestep::inner_solver_from_name(c.dynamics.inner_solver);
+  o.cfl = c.dynamics.inner_cfl > 0                    ? c.dynamics.inner_cfl
+          : o.solver == timestep::InnerSolver::LuSgs ? 10.0
+                                                     : c.flow.cfl;
+  o.inner_max = c.dynamics.inner_iterations;
+  o.inner_orders = c.dynamics.inner_orders;
+  o.freeze_limiter = c.dynamics.inner_limiter == "frozen";
+  o.lu_sgs_blocks = c.dynamics.lu_sgs_blocks;
+  return o;
+}
+
 UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
                             const io::Case& c, const std::function<void(const UnsteadyRow&)>& row,
                             const Checkpointing& checkpoints) {
@@ -47,9 +65,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
                                         flow::kReferenceArea, 1.0};
   const double amplitude = c.dynamics.prescribed_amplitude_deg * kDeg, w = c.dynamics.prescribed_omega;
   const std::vector<mesh::Vec3> x0 = m.x;
-  motion::SpringAnalogy springs(m, motion::spring_model_from_name(c.dynamics.spring_model), mesh::kBody,
-                                c.dynamics.spring_iterations, c.dynamics.stiffness_interval,
-                                {cg, c.dynamics.rigid_core_radius});
+  motion::SpringAnalogy springs = spring_analogy(m, c);
   motion::AleGeometry ale(m);
   std::vector<double> p_wall, lambda(q.size()), dt(q.size());
 
@@ -242,16 +258,7 @@ UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vec
     // the body's angle at t^(n+1) predicted with the moments of levels n and n-1
     // (dynamics::pitch_step).
     const double dt_phys = c.dynamics.time_step;
-    timestep::DualTimeOptions dual_options;
-    dual_options.dt = dt_phys;
-    dual_options.solver = timestep::inner_solver_from_name(c.dynamics.inner_solver);
-    dual_options.cfl = c.dynamics.inner_cfl > 0                               ? c.dynamics.inner_cfl
-                       : dual_options.solver == timestep::InnerSolver::LuSgs ? 10.0
-                                                                             : c.flow.cfl;
-    dual_options.inner_max = c.dynamics.inner_iterations;
-    dual_options.inner_orders = c.dynamics.inner_orders;
-    dual_options.freeze_limiter = c.dynamics.inner_limiter == "frozen";
-    timestep::DualTime dual(residual, ale, dual_options);
+    timestep::DualTime dual(residual, ale, dual_time_options(c));
     std::vector<mesh::Vec3> x_next;
     double cm_prev = l.cm;  // the body was at rest before the release
     auto save = [&](io::CheckpointWriter& wr) {

@@ -25,8 +25,15 @@
 
 #include "flow/residual.hpp"
 #include "io/case_file.hpp"
+#include "motion/spring_analogy.hpp"
+#include "time/dual_time.hpp"
 
 namespace ft::run {
+
+// The spring analogy and the dual-time stepper's options of case c's dynamics keys (the run and
+// the bench build theirs here).
+motion::SpringAnalogy spring_analogy(const mesh::TetMesh& m, const io::Case& c);
+timestep::DualTimeOptions dual_time_options(const io::Case& c);
 
 struct UnsteadyRow {
   long step;

@@ -36,6 +36,7 @@ struct DualTimeOptions {
   // (Residual::freeze_limiter): the minmod switches otherwise chatter and stall the iterations.
   bool freeze_limiter = true;
   InnerSolver solver = InnerSolver::RungeKutta;
+  int lu_sgs_blocks = 1;  // LuSgs's blocks
 };
 
 class DualTime {

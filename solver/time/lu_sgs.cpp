@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "flow/flux.hpp"
 #include "time/runge_kutta.hpp"
@@ -13,8 +14,12 @@ constexpr double kMaxChange = 0.2;
 constexpr double kCollapse = 0.5;  // an update asking for more than half a cell's density
 }
 
-LuSgs::LuSgs(const flow::Residual& residual)
-    : residual_(residual), face_lambda_(size_t(residual.mesh().n_faces())),
+LuSgs::LuSgs(const flow::Residual& residual, int blocks)
+    : residual_(residual),
+      blocks_(blocks >= 1 ? blocks : throw std::invalid_argument("LU-SGS: at least one block")),
+      face_lambda_(size_t(residual.mesh().n_faces())),
+      face_normal_(size_t(residual.mesh().n_faces())), face_size_(size_t(residual.mesh().n_faces())),
+      cell_state_(size_t(residual.mesh().n_cells())), inverse_diagonal_(size_t(residual.mesh().n_cells())),
       diagonal_(size_t(residual.mesh().n_cells())), lambda_sum_(size_t(residual.mesh().n_cells())),
       fraction_(size_t(residual.mesh().n_cells())), fixed_(size_t(residual.mesh().n_cells())),
       troubled_flag_(size_t(residual.mesh().n_cells())) {}
@@ -24,20 +29,31 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
                   double cfl, std::vector<flow::State>& dq) {
   const mesh::TetMesh& m = residual_.mesh();
   const flow::Gas& gas = residual_.config().gas;
+  const flow::GasConstants constants(gas);
   const mesh::Index nf = m.n_faces(), nc = m.n_cells();
   const bool moving = !face_speed.empty();
-  auto wave_speed = [&](const flow::State& s, const flow::Vec3& n, double a_t) {
-    const flow::Primitive w = gas.primitive(s);
-    return std::abs(w.u.dot(n) - a_t) + gas.sound_speed(w.rho, w.p);
+  // What the serial sweeps need of each cell and face, computed once here on all threads: the
+  // state's 1 / rho, velocity and pressure, the unit normals and areas, and 1 / D_i.
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c) {
+    const flow::PrimitiveArray w = flow::to_primitive(gas, q[c]);
+    cell_state_[c] = {1.0 / w[0], w[1], w[2], w[3], w[4]};
+  }
+  auto velocity = [&](mesh::Index c) { return flow::Vec3(cell_state_[c][1], cell_state_[c][2], cell_state_[c][3]); };
+  auto wave_speed = [&](mesh::Index c, const flow::Vec3& n, double a_t) {
+    const auto& w = cell_state_[c];
+    return std::abs(velocity(c).dot(n) - a_t) + std::sqrt(constants.gamma * w[4] * w[0]);
   };
 #pragma omp parallel for schedule(static)
   for (mesh::Index f = 0; f < nf; ++f) {
     const double area = m.face_area[f].norm();
-    const flow::Vec3 n = m.face_area[f] / area;
+    const flow::Vec3 n = m.face_area[f] * (1.0 / area);
+    face_normal_[f] = n;
+    face_size_[f] = area;
     const double a_t = moving ? face_speed[f] : 0.0;
     const mesh::Index nb = m.face_neighbour[f];
-    double lambda = wave_speed(q[m.face_owner[f]], n, a_t);
-    if (nb >= 0) lambda = std::max(lambda, wave_speed(q[nb], n, a_t));
+    double lambda = wave_speed(m.face_owner[f], n, a_t);
+    if (nb >= 0) lambda = std::max(lambda, wave_speed(nb, n, a_t));
     face_lambda_[f] = lambda * area;
   }
 #pragma omp parallel for schedule(static)
@@ -46,6 +62,7 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
     for (mesh::Index f : m.cell_faces[c]) sum += face_lambda_[f];
     lambda_sum_[c] = sum;
     diagonal_[c] = sum * (1.0 / cfl + 0.5) + a0_over_dt * volume[c];
+    inverse_diagonal_[c] = 1.0 / diagonal_[c];
   }
   // 1/2 (dF_j - lambda_f dQ_j) over the faces of cell i whose neighbour j passes `take`.
   auto off_diagonal = [&](mesh::Index i, auto take) {
@@ -54,10 +71,11 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
       const bool owner = m.face_owner[f] == i;
       const mesh::Index j = owner ? m.face_neighbour[f] : m.face_owner[f];
       if (j < 0 || !take(j)) continue;
-      const double sign = owner ? 1.0 : -1.0, area = m.face_area[f].norm();
-      const flow::Vec3 n = sign * m.face_area[f] / area;  // out of cell i
+      const double sign = owner ? 1.0 : -1.0, area = face_size_[f];
+      const flow::Vec3 n = sign * face_normal_[f];  // out of cell i
       const double a_t = moving ? sign * face_speed[f] : 0.0;
-      const flow::State df = flow::ale_flux_jacobian_times(gas, q[j], n, a_t, dq[j]);
+      const flow::State df =
+          flow::kernel::ale_flux_jacobian_times(constants, q[j], cell_state_[j][0], velocity(j), cell_state_[j][4], n, a_t, dq[j]);
       for (int k = 0; k < 5; ++k) acc[k] += 0.5 * (df[k] * area - face_lambda_[f] * dq[j][k]);
     }
     return acc;
@@ -70,13 +88,19 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
     if (!finite) first_nonfinite = std::min(first_nonfinite, c);
   }
   nonfinite_cell_ = first_nonfinite < nc ? first_nonfinite : -1;
-  for (mesh::Index i = 0; i < nc; ++i) {  // forward: the lower neighbours are done
-    const flow::State acc = off_diagonal(i, [i](mesh::Index j) { return j < i; });
-    for (int k = 0; k < 5; ++k) dq[i][k] = (-r_star[i][k] - acc[k]) / diagonal_[i];
-  }
-  for (mesh::Index i = nc - 1; i >= 0; --i) {  // backward: the upper neighbours are final
-    const flow::State acc = off_diagonal(i, [i](mesh::Index j) { return j > i; });
-    for (int k = 0; k < 5; ++k) dq[i][k] -= acc[k] / diagonal_[i];
+  // Each block of cells sweeps on its own (the couplings to other blocks left out), the blocks
+  // on all threads: the same bits on any number of threads.
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks_; ++b) {
+    const mesh::Index lo = mesh::Index(long(nc) * b / blocks_), hi = mesh::Index(long(nc) * (b + 1) / blocks_);
+    for (mesh::Index i = lo; i < hi; ++i) {  // forward: the block's lower neighbours are done
+      const flow::State acc = off_diagonal(i, [i, lo](mesh::Index j) { return j < i && j >= lo; });
+      for (int k = 0; k < 5; ++k) dq[i][k] = (-r_star[i][k] - acc[k]) * inverse_diagonal_[i];
+    }
+    for (mesh::Index i = hi - 1; i >= lo; --i) {  // backward: the block's upper neighbours are final
+      const flow::State acc = off_diagonal(i, [i, hi](mesh::Index j) { return j > i && j < hi; });
+      for (int k = 0; k < 5; ++k) dq[i][k] -= acc[k] * inverse_diagonal_[i];
+    }
   }
 }
 

@@ -21,7 +21,11 @@
 // pseudo-time steps are stable (the note's scheme needs CFL < 1 in every cell).
 //
 // The sweeps are serial (each cell waits for its lower neighbours): the result does not depend
-// on the thread count. A cell's update changes its density and pressure by at most 20 % (apply);
+// on the thread count. With B blocks (steady.lu_sgs_blocks, dynamics.lu_sgs_blocks) each
+// contiguous range of cells sweeps on its own, the couplings across blocks left out of the sweeps
+// (they stay in the diagonal), and the blocks run on all threads: block-Jacobi between the blocks,
+// Gauss-Seidel inside them. The result then depends on B but not on the thread count; the
+// converged state is the same, the iterations a few more (docs/method.md). A cell's update changes its density and pressure by at most 20 % (apply);
 // one that would still leave them non-positive takes the largest of 1/2, ..., 1/1024 of it that
 // does not; one near vacuum where none does gets
 // the four-stage scheme's vacuum fix (RungeKutta4::fix_vacuum), any other
@@ -36,7 +40,9 @@ namespace ft::timestep {
 
 class LuSgs {
  public:
-  explicit LuSgs(const flow::Residual& residual);
+  // blocks: contiguous ranges of cells (Morton order keeps them compact) that sweep on their own,
+  // on all threads; 1: the one serial sweep above.
+  explicit LuSgs(const flow::Residual& residual, int blocks = 1);
   // dq from r_star (R*, per cell) at state q; cfl the pseudo-time CFL number, a0 V / dt the
   // physical term's diagonal (a0_over_dt * volume[i]).
   void solve(const std::vector<flow::State>& q, const std::vector<flow::State>& r_star,
@@ -65,7 +71,12 @@ class LuSgs {
 
  private:
   const flow::Residual& residual_;
+  int blocks_;
   std::vector<double> face_lambda_;  // lambda_f |S_f|
+  std::vector<flow::Vec3> face_normal_;  // unit normals
+  std::vector<double> face_size_;        // |S_f|
+  std::vector<std::array<double, 5>> cell_state_;  // 1 / rho, u, v, w, p of the solve's state
+  std::vector<double> inverse_diagonal_;
   std::vector<double> diagonal_;
   std::vector<double> lambda_sum_;
   std::vector<double> fraction_;   // apply(): the part of each cell's update taken (0: fixed_)
