@@ -294,8 +294,10 @@ int main(int argc, char** argv) {
 
   std::string bench_level = "medium";
   int bench_threads = 2, bench_repeats = 40;
+  std::string bench_case = "cases/note_case3.json";
   bool bench_json = false;
-  auto* bench = app.add_subcommand("bench", "Measure the solver's speed (ns per cell per stage) and memory");
+  auto* bench = app.add_subcommand("bench", "Measure the solver's speed against the memory bandwidth (ns per cell, dual-time step)");
+  bench->add_option("--case", bench_case, "Case whose flow and dynamics keys are the production operator and step")->check(CLI::ExistingFile);
   bench->add_option("--level", bench_level, "Capsule mesh level")->check(CLI::IsMember({"coarse", "medium", "fine"}));
   bench->add_option("--threads", bench_threads, "Measure on 1 .. N OpenMP threads")->check(CLI::Range(1, 64));
   bench->add_option("--repeats", bench_repeats, "Residual evaluations timed per thread count")->check(CLI::Range(1, 100000));
@@ -338,7 +340,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) {
-      const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats);
+      const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats, bench_case);
       if (bench_json) std::cout << result.dump() << "\n";
       return 0;
     }

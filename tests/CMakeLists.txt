@@ -53,7 +53,7 @@ add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh 
 # The verification programs themselves (MMS, free-stream preservation, cones, moving meshes,
 # temporal order, ...) are `make verify`'s: `make verify QUICK=1` runs each on the coarse mesh
 # against its threshold (CI runs it after these tests). Here: the benchmark's contract only.
-add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --json)
+add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --case ${CMAKE_SOURCE_DIR}/cases/note_case3.json --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 
 set_tests_properties(cli bad_inputs bench_smoke PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
@@ -64,8 +64,9 @@ set_tests_properties(bad_inputs verify_resume PROPERTIES COST 100)
 
 # Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
 # (docs/platform.md), run with DISPLAY unset.
-add_executable(viz_tests test_viz.cpp test_report_uncertainty.cpp ${CMAKE_SOURCE_DIR}/app/report/common.cpp
-               ${CMAKE_SOURCE_DIR}/app/report/uncertainty.cpp ${FREETRIM_GLX_SHIM})
+add_executable(viz_tests test_viz.cpp test_report_uncertainty.cpp test_report_bench_history.cpp
+               ${CMAKE_SOURCE_DIR}/app/report/common.cpp ${CMAKE_SOURCE_DIR}/app/report/uncertainty.cpp
+               ${CMAKE_SOURCE_DIR}/app/report/bench_history.cpp ${FREETRIM_GLX_SHIM})
 target_include_directories(viz_tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_core ft_build_info GTest::gtest_main)
 set_target_properties(viz_tests PROPERTIES ENABLE_EXPORTS ON)

@@ -187,6 +187,23 @@ sphere, the consistency check and the mesh study are in the full profile)."
 fi
 
 wait  # (the quick profile's last steps)
+# The speed guard's history: this call's bench figures, if it measured them (not kept from an
+# earlier call), one line appended to OUT/bench_history.jsonl, which the report compares with the
+# last earlier line of the same machine (app/report/bench_history.hpp).
+case " ${kept[*]} " in
+  *" bench "*) ;;
+  *) python3 - "$out/bench.log" "$out/bench_history.jsonl" "$("$exe" --version 2>/dev/null | sed -n 's/^commit //p')" <<'PY' || echo "run_all.sh: the bench's figures were not added to the history" >&2
+import datetime, json, os, sys
+log, history, commit = sys.argv[1], sys.argv[2], sys.argv[3] or "unknown"
+lines = [l for l in open(log) if l.strip()] if os.path.exists(log) else []
+bench = json.loads(lines[-1]) if lines else None
+if isinstance(bench, dict) and bench.get("name") == "bench":
+    ended = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    with open(history, "a") as f:
+        f.write(json.dumps({"ended": ended, "commit": commit, "bench": bench}) + "\n")
+PY
+  ;;
+esac
 # The steps' entries and times in the order they are listed (not the order they ended).
 steps=(); steps_ms=0
 for n in "${names[@]}"; do

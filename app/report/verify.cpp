@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 
+#include "bench_history.hpp"
 #include "charts.hpp"
 #include "common.hpp"
 #include "uncertainty.hpp"
@@ -247,9 +248,16 @@ std::map<std::string, std::vector<Plot>> verify_plots(const fs::path& dir, const
 }
 }  // namespace
 
+namespace {
+const char* const kBenchTargets =
+    "medium mesh: the note's residual <= 150 ns/cell on 1 thread, the production one <= 1.3 times that, "
+    "2-thread speed-up >= 1.9 for both, a dual-time step of note case 3 <= 1.0 s on 2 threads";
+}  // namespace
+
 json report_verify(const fs::path& dir) {
   Page r(dir);
   json checks = json::array(), benchmarks = json::array();
+  json bench_measured;  // the bench's figures as it wrote them (the history holds them so)
   std::vector<std::string> check_logs;  // each check's log name
   std::map<std::string, json> results;
   std::vector<std::string> logs;
@@ -274,9 +282,12 @@ json report_verify(const fs::path& dir) {
     }
     results[name] = j;
     if (at(j, "name") == "bench")  // a timing: measured, not checked, and not the same on a rerun
-      benchmarks.push_back({{"name", "bench"}, {"targets", "<= 400 ns/cell/stage on 1 thread, speed-up >= 1.7, <= 2 KB/cell"},
-                            {"ns_per_cell_stage_1t", at(j, "ns_per_cell_stage_1t")},
-                            {"ns_per_cell_stage_2t", at(j, "ns_per_cell_stage_2t")}, {"bytes_per_cell", at(j, "bytes_per_cell")}});
+    {
+      bench_measured = j;
+      json b = j;
+      b["targets"] = kBenchTargets;
+      benchmarks.push_back(b);
+    }
     else {
       checks.push_back(check_of(name, j));
       check_logs.push_back(name);
@@ -398,9 +409,31 @@ json report_verify(const fs::path& dir) {
   if (!benchmarks.empty()) {
     r.heading("Benchmarks (timings: measured, not checked)");
     std::vector<std::vector<std::string>> b;
-    for (const auto& x : benchmarks)
-      b.push_back({value_text(x["ns_per_cell_stage_1t"]), value_text(x["ns_per_cell_stage_2t"]), value_text(x["bytes_per_cell"]), value_text(x["targets"])});
-    r.table({"ns/cell/stage, 1 thread", "ns/cell/stage, 2 threads", "bytes/cell", "targets"}, b);
+    for (const auto& x : benchmarks) {
+      auto pair = [&](const char* one, const char* two) { return sig(number(x, one)) + " / " + sig(number(x, two)); };
+      b.push_back({value_text(at(x, "level")), sig(number(x, "triad_gb_per_s_2t")),
+                   pair("ns_per_cell_residual_note_1t", "ns_per_cell_residual_note_2t"),
+                   pair("ns_per_cell_residual_production_1t", "ns_per_cell_residual_production_2t"),
+                   fixed(number(x, "bound_ns_per_cell_production_1t") / number(x, "ns_per_cell_residual_production_1t"), 2),
+                   pair("ns_per_cell_stage_1t", "ns_per_cell_stage_2t"),
+                   sig(number(x, "seconds_per_dual_time_step_1b")), sig(number(x, "bytes_per_cell")), value_text(x["targets"])});
+    }
+    r.table({"mesh", "triad GB/s (2 threads)", "note's residual ns/cell (1 / 2 threads)",
+             "production residual ns/cell (1 / 2 threads)", "production: of its bandwidth bound (1 thread)",
+             "four-stage stage ns/cell (1 / 2 threads)", "dual-time step s (1 LU-SGS block)", "bytes/cell", "targets"},
+            b);
+    // The guard: against the last earlier call on the same machine.
+    const BenchComparison c = compare_with_previous_bench(bench_measured, dir / "bench_history.jsonl");
+    if (c.previous.empty()) {
+      r.paragraph("No earlier call of this profile measured the bench on this machine (bench_history.jsonl): nothing to compare with.");
+    } else {
+      r.paragraph("Against the last earlier call on this machine (" + c.previous + "): " +
+                  (c.slower > 0 ? std::to_string(c.slower) + " figure(s) slower by more than " + fixed(kSlowerBeyondNoise, 1) +
+                                      " times, beyond the machine's own spread."
+                                : "no figure slower by more than " + fixed(kSlowerBeyondNoise, 1) + " times (the machine's own spread)."),
+                  c.slower > 0 ? "bad" : "");
+      r.table({"figure", "previous", "this call", "this / previous", "verdict"}, c.rows);
+    }
   }
   if (profile.is_object() && profile.contains("steps")) {
     r.heading("Wall time of each step");
