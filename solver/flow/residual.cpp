@@ -18,6 +18,22 @@ int32_t wall_tag(const FlowConfig& c) {
     if (c.boundary[t] == BoundaryKind::SlipWall) return t;
   return -1;
 }
+// eq. (9) for the face of a tetrahedron opposite its node k: the face centroid less the cell
+// centroid is ((x_1 + x_2 + x_3) / 3 - x_k) / 4 (x_1..x_3 the face's nodes), so the increment is
+// ((w_1 + w_2 + w_3) / 3 - w_k) / 4 = (mean - w_k) / 3, mean the four nodal values' mean: one
+// nodal value a face once the cell's mean is known.
+PrimitiveArray face_increment(const PrimitiveArray& mean, const PrimitiveArray& node_k) {
+  constexpr double kThird = 1.0 / 3.0;
+  PrimitiveArray delta;
+  for (int v = 0; v < 5; ++v) delta[v] = (mean[v] - node_k[v]) * kThird;
+  return delta;
+}
+PrimitiveArray node_mean(const PrimitiveArray* const p[4]) {
+  PrimitiveArray mean;
+  for (int v = 0; v < 5; ++v) mean[v] = 0.25 * (((*p[0])[v] + (*p[1])[v]) + ((*p[2])[v] + (*p[3])[v]));
+  return mean;
+}
+Vec3 velocity_part(const PrimitiveArray& w) { return {w[1], w[2], w[3]}; }
 }  // namespace
 
 Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
@@ -98,7 +114,7 @@ void Residual::set_order(int order) {
     cell_w_.resize(size_t(mesh_.n_cells()));
     fade_.resize(size_t(mesh_.n_cells()));
     if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells())), cell_face_w_.resize(size_t(mesh_.n_cells()));
-    node_w_.resize(size_t(mesh_.n_nodes()));
+    node_w_.resize(size_t(mesh_.n_nodes())), node_mean_.resize(size_t(mesh_.n_cells()));
   }
 }
 
@@ -125,27 +141,21 @@ void Residual::prepare(const std::vector<State>& q) {
 #pragma omp parallel for schedule(static)
     for (mesh::Index n = 0; n < mesh_.n_nodes(); ++n) turn_velocity(to_body, node_w_[n]);
   }
-  if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen)
-    config_.smooth_limiter ? limit_cells_smooth() : limit_cells();
+  const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
+  if (!(cell_scope && !config_.smooth_limiter && freeze_state_ == Freeze::Off)) {  // increments() reads it
+#pragma omp parallel for schedule(static)
+    for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+      const auto& t = mesh_.cell_nodes[c];
+      const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
+      node_mean_[c] = node_mean(p);
+    }
+  }
+  if (cell_scope && freeze_state_ != Freeze::Frozen) config_.smooth_limiter ? limit_cells_smooth() : limit_cells();
 }
 
-namespace {
-// eq. (9) for local face k of a tetrahedron whose nodal values are p[0..3]: the face's nodes are
-// the three other than k.
-PrimitiveArray face_increment(const PrimitiveArray* const p[4], int k) {
-  constexpr double kThird = 1.0 / 3.0;
-  const PrimitiveArray &p1 = *p[(k + 1) & 3], &p2 = *p[(k + 2) & 3], &p3 = *p[(k + 3) & 3], &p4 = *p[k];
-  PrimitiveArray delta;
-  for (int v = 0; v < 5; ++v) delta[v] = 0.25 * ((p1[v] + p2[v] + p3[v]) * kThird - p4[v]);
-  return delta;
-}
-Vec3 velocity_part(const PrimitiveArray& w) { return {w[1], w[2], w[3]}; }
-}  // namespace
 
 inline PrimitiveArray Residual::increments(mesh::Index c, int k) const {
-  const auto& t = mesh_.cell_nodes[c];
-  const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
-  return face_increment(p, k);
+  return face_increment(node_mean_[c], node_w_[mesh_.cell_nodes[c][k]]);
 }
 
 double Residual::epsilon2(int v, mesh::Index c, double local_min) const {
@@ -189,8 +199,9 @@ void Residual::limit_cells_sharp() {
     // eq. (9) on the four faces from one load of the four nodes.
     const auto& t = mesh_.cell_nodes[c];
     const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
+    const PrimitiveArray mean = node_mean(p);
     std::array<PrimitiveArray, 4> delta;
-    for (int k = 0; k < 4; ++k) delta[k] = face_increment(p, k);
+    for (int k = 0; k < 4; ++k) delta[k] = face_increment(mean, *p[k]);
     // The smallest of the faces' factors (the limited increment over delta), kept as a
     // fraction: one division per variable instead of one per face. Each face is bounded by the
     // neighbours' range on the side its increment points to, so the bound b has the increment's
@@ -293,8 +304,30 @@ void Residual::freeze_limiter() {
   freeze_state_ = Freeze::Recording;
 }
 
-PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
-                                    int side) const {
+template <Residual::FaceMode kMode>
+inline PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
+                                           int side) const {
+  if constexpr (kMode == FaceMode::CellLimited) {
+    return cell_face_w_[c][k];  // limit_cells
+  } else if constexpr (kMode == FaceMode::Generic) {
+    return face_value_any(c, k, w_other, f, side);
+  } else {  // face scope, component by component, live: eqs. (10)-(12) or Venkatakrishnan's form
+    const PrimitiveArray& wc = cell_w_[c];
+    const double fade = fade_[c];
+    const PrimitiveArray delta = increments(c, k);
+    PrimitiveArray out;
+    for (int v = 0; v < 5; ++v) {
+      const double limited = kMode == FaceMode::Minmod
+                                 ? minmod(delta[v], w_other[v] - wc[v])
+                                 : venkatakrishnan(delta[v], w_other[v] - wc[v], epsilon2(v, c, std::min(wc[v], w_other[v])));
+      out[v] = wc[v] + fade * limited;
+    }
+    return out;
+  }
+}
+
+PrimitiveArray Residual::face_value_any(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
+                                        int side) const {
   if (config_.cell_limiter && config_.limiter != Limiter::None && freeze_state_ != Freeze::Frozen) {
     if (freeze_state_ == Freeze::Recording) {
       const PrimitiveArray delta = increments(c, k);
@@ -346,10 +379,11 @@ PrimitiveArray Residual::boundary_neighbour(mesh::Index f) const {
   return out;
 }
 
+template <Residual::FaceMode kMode>
 bool Residual::face_states(mesh::Index f, const std::vector<State>& q, PrimitiveArray& wl, PrimitiveArray& wr) const {
   const mesh::Index o = mesh_.face_owner[f], nb = mesh_.face_neighbour[f];
   const Gas& gas = config_.gas;
-  if (first_order_count_ > 0) {
+  if (kMode == FaceMode::Generic && first_order_count_ > 0) {
     const char kind = std::max<char>(first_order_cell_[o], nb >= 0 ? first_order_cell_[nb] : char(kSecondOrder));
     if (kind != kSecondOrder) {
       const std::vector<State>& base = kind == kFallback ? *fallback_base_ : q;
@@ -358,18 +392,19 @@ bool Residual::face_states(mesh::Index f, const std::vector<State>& q, Primitive
       return config_.order == 1;
     }
   }
-  if (config_.order == 1) {
+  if (kMode == FaceMode::Generic && config_.order == 1) {
     wl = to_primitive(gas, q[o]);
     if (nb >= 0) wr = to_primitive(gas, q[nb]);
     return true;
   }
-  const PrimitiveArray other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
+  PrimitiveArray other;  // (the cell-scope limiter's face values are at hand)
+  if (kMode != FaceMode::CellLimited) other = nb >= 0 ? cell_w_[nb] : boundary_neighbour(f);
   // A face state must be physical (GasConstants::admissible: also finite, and a pressure above
   // round-off).
-  wl = face_value(o, owner_local_[f], other, f, 0);
+  wl = face_value<kMode>(o, owner_local_[f], other, f, 0);
   bool ok = gas_constants_.admissible(wl);
   if (nb >= 0) {
-    wr = face_value(nb, neighbour_local_[f], cell_w_[o], f, 1);
+    wr = face_value<kMode>(nb, neighbour_local_[f], cell_w_[o], f, 1);
     ok = ok && gas_constants_.admissible(wr);
   }
   if (!ok) {  // keep the face states physical: first order here
@@ -403,24 +438,24 @@ State Residual::boundary_flux(mesh::Index f, const PrimitiveArray& wi, const Vec
 void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& face_speed,
                         std::vector<State>& r) {
   const mesh::TetMesh& m = mesh_;
-  const mesh::Index nf = m.n_faces(), ni = m.n_interior_faces, nc = m.n_cells();
-  const bool moving = !face_speed.empty();
+  const mesh::Index nc = m.n_cells();
   if (config_.order == 2) prepare(q);
-  long fallbacks = 0;
-  const GasConstants gas = gas_constants_;  // (in registers: the loop's stores might alias members)
-  const FluxScheme scheme = config_.scheme;
+  // The face loop compiled for the common settings, with no flag tested inside it.
+  FaceMode mode = FaceMode::Generic;
+  if (config_.order == 2 && first_order_count_ == 0 && freeze_state_ == Freeze::Off) {
+    if (config_.cell_limiter && config_.limiter != Limiter::None)
+      mode = FaceMode::CellLimited;
+    else if (!config_.cell_limiter && !config_.vector_limiter && config_.limiter != Limiter::None)
+      mode = config_.limiter == Limiter::Minmod ? FaceMode::Minmod : FaceMode::Venkatakrishnan;
+  }
+  switch (mode) {
+    case FaceMode::Generic: fallbacks_ = face_fluxes<FaceMode::Generic>(q, face_speed); break;
+    case FaceMode::CellLimited: fallbacks_ = face_fluxes<FaceMode::CellLimited>(q, face_speed); break;
+    case FaceMode::Minmod: fallbacks_ = face_fluxes<FaceMode::Minmod>(q, face_speed); break;
+    case FaceMode::Venkatakrishnan: fallbacks_ = face_fluxes<FaceMode::Venkatakrishnan>(q, face_speed); break;
+  }
 #pragma omp parallel
   {
-#pragma omp for schedule(static) reduction(+ : fallbacks)
-    for (mesh::Index f = 0; f < nf; ++f) {
-      const double area = m.face_area[f].norm();
-      const Vec3 n = m.face_area[f] * (1.0 / area);
-      const double a_t = moving ? face_speed[f] : 0.0;
-      PrimitiveArray wl, wr;
-      if (!face_states(f, q, wl, wr)) ++fallbacks;
-      const State flux = f < ni ? kernel::split_flux(scheme, gas, wl, wr, n, a_t) : boundary_flux(f, wl, n, a_t);
-      for (int k = 0; k < 5; ++k) face_flux_[f][k] = flux[k] * area;
-    }
 #pragma omp for schedule(static)
     for (mesh::Index c = 0; c < nc; ++c) {
       State sum{0, 0, 0, 0, 0};
@@ -434,8 +469,28 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
       r[c] = sum;
     }
   }
-  fallbacks_ = fallbacks;
   if (freeze_state_ == Freeze::Recording && config_.order == 2) freeze_state_ = Freeze::Frozen;
+}
+
+template <Residual::FaceMode kMode>
+long Residual::face_fluxes(const std::vector<State>& q, const std::vector<double>& face_speed) {
+  const mesh::TetMesh& m = mesh_;
+  const mesh::Index nf = m.n_faces(), ni = m.n_interior_faces;
+  const bool moving = !face_speed.empty();
+  const GasConstants gas = gas_constants_;  // (in registers: the loop's stores might alias members)
+  const FluxScheme scheme = config_.scheme;
+  long fallbacks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+  for (mesh::Index f = 0; f < nf; ++f) {
+    const double area = m.face_area[f].norm();
+    const Vec3 n = m.face_area[f] * (1.0 / area);
+    const double a_t = moving ? face_speed[f] : 0.0;
+    PrimitiveArray wl, wr;
+    if (!face_states<kMode>(f, q, wl, wr)) ++fallbacks;
+    const State flux = f < ni ? kernel::split_flux(scheme, gas, wl, wr, n, a_t) : boundary_flux(f, wl, n, a_t);
+    for (int k = 0; k < 5; ++k) face_flux_[f][k] = flux[k] * area;
+  }
+  return fallbacks;
 }
 
 double Residual::streamed_bytes() const {
@@ -457,7 +512,8 @@ double Residual::streamed_bytes() const {
     bytes += cell_values + nc * 4 * kIndex + nf * 2 * kIndex + nc * 4 * kIndex + node_values + 2 * nc * sizeof(double);
     bytes += cell_values + 2 * 4 * cell_values;
   } else {
-    bytes += nc * 4 * kIndex + node_values + nc * sizeof(double);  // cell nodes, node values, fade
+    bytes += nc * 4 * kIndex + node_values + cell_values;  // the nodes' means: cell nodes, node values in, means out
+    bytes += cell_values + nc * 4 * kIndex + node_values + nc * sizeof(double);  // the face loop: means, nodes, fade
     if (config_.limiter == Limiter::Venkatakrishnan) bytes += nc * sizeof(double);  // the volume (eps)
   }
   return bytes;
@@ -487,7 +543,7 @@ void Residual::boundary_pressure(const std::vector<State>& q, std::vector<double
   if (config_.order == 2) prepare(q);
   for (mesh::Index f = ni; f < mesh_.n_faces(); ++f) {
     PrimitiveArray wl, unused;
-    face_states(f, q, wl, unused);
+    face_states<FaceMode::Generic>(f, q, wl, unused);
     p[f - ni] = wl[4];
   }
 }

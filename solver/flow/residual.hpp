@@ -182,8 +182,18 @@ class Residual {
   State boundary_flux(mesh::Index f, const PrimitiveArray& wi, const Vec3& n, double a_t) const;
   // Order 2: cell and nodal primitive values of q.
   void prepare(const std::vector<State>& q);
+  // How the face loop gets its face values: Generic tests every setting (first order, held
+  // cells, a frozen or recording limiter, the face-scope vector limiter); the others are
+  // evaluate()'s loops for one live setting each: the cell-scope limiter's stored values, or
+  // face scope component by component with minmod or Venkatakrishnan's form.
+  enum class FaceMode { Generic, CellLimited, Minmod, Venkatakrishnan };
   // Reconstructed primitive state of cell c on its local face k, limited against w_other.
+  template <FaceMode kMode>
   PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
+  PrimitiveArray face_value_any(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
+  // The face loop: each face's flux F . S into face_flux_; returns the faces that fell back.
+  template <FaceMode kMode>
+  long face_fluxes(const std::vector<State>& q, const std::vector<double>& face_speed);
   PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
   PrimitiveArray neighbour_w(mesh::Index c, int k) const;  // across cell c's local face k
   // Per cell and local face: the neighbour's index, or -1 - f at a boundary face f.
@@ -191,6 +201,7 @@ class Residual {
   std::vector<std::array<float, 4>> face_sign_;  // per cell and local face: +1 out of its owner, -1 into it
   // The owner-side (and neighbour-side) primitive face states, velocities in the mesh's axes;
   // false if reconstruction fell back.
+  template <FaceMode kMode>
   bool face_states(mesh::Index f, const std::vector<State>& q, PrimitiveArray& wl, PrimitiveArray& wr) const;
 
   const mesh::TetMesh& mesh_;
@@ -217,9 +228,12 @@ class Residual {
   // cell loop that has the increments at hand, so that the face loop only reads them.
   std::vector<std::array<PrimitiveArray, 4>> cell_face_w_;
   void store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta);
-  // The unlimited increments of eq. (9) of cell c on its local face k, all five variables from
-  // one load of the four nodes.
+  // The unlimited increments of eq. (9) of cell c on its local face k, all five variables, from
+  // the cell's node_mean_ and the node opposite the face.
   PrimitiveArray increments(mesh::Index c, int k) const;
+  // Per cell: the mean of its four nodal values, written by prepare() where the face loop or
+  // the smooth limiter reconstructs (face scope, a frozen or smooth limiter).
+  std::vector<PrimitiveArray> node_mean_;
   // eqs. (10)-(12) (minmod) or Venkatakrishnan's form, for variable v of cell c.
   // local_min: the smallest value of variable v among the cell and the neighbours that bound
   // it (FlowConfig::local_limiter_epsilon; unused for the velocity).
