@@ -236,7 +236,7 @@ void Residual::limit_cells_sharp() {
 }
 
 void Residual::store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta) {
-  cell_phi_[c] = phi;
+  if (freeze_state_ == Freeze::Recording) cell_phi_[c] = phi;  // (read by face_value_any only)
   const PrimitiveArray& wc = cell_w_[c];
   const double fade = fade_[c];
   for (int k = 0; k < 4; ++k)
@@ -507,10 +507,10 @@ double Residual::streamed_bytes() const {
   bytes += nf * 2 * sizeof(int8_t) + cell_values;  // the face loop's local face indices and cell values
   const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
   if (cell_scope) {
-    // limit_cells: cell values, faces, neighbours, nodes, node values, fade, volume in; factors
-    // and the four face values out; the face loop reads those.
+    // limit_cells: cell values, faces, neighbours, nodes, node values, fade, volume in; the four
+    // face values out; the face loop reads those.
     bytes += cell_values + nc * 4 * kIndex + nf * 2 * kIndex + nc * 4 * kIndex + node_values + 2 * nc * sizeof(double);
-    bytes += cell_values + 2 * 4 * cell_values;
+    bytes += 2 * 4 * cell_values;
   } else {
     bytes += nc * 4 * kIndex + node_values + cell_values;  // the nodes' means: cell nodes, node values in, means out
     bytes += cell_values + nc * 4 * kIndex + node_values + nc * sizeof(double);  // the face loop: means, nodes, fade

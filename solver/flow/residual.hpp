@@ -223,7 +223,7 @@ class Residual {
   std::array<double, 5> eps_scale2_{};  // Venkatakrishnan: K^3 s_v^2 (times the volume: eps^2)
   std::array<double, 5> scale_{};       // the free stream's s_v (FlowConfig::local_limiter_epsilon)
   std::vector<double> fade_;  // per cell: the reconstruction's fade factor (see kFadeFull)
-  std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor
+  std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor (recording)
   // ... and the cell's four limited, faded face values (its local faces' order), written by the
   // cell loop that has the increments at hand, so that the face loop only reads them.
   std::vector<std::array<PrimitiveArray, 4>> cell_face_w_;
