@@ -49,6 +49,31 @@ double triad_bandwidth(int threads) {
   return 24.0 * double(n) / best;
 }
 
+// The arithmetic roof: independent multiply-add chains in double on each thread, compiled as the
+// solver is (its kernels are scalar code), best of five, in floating-point operations per second
+// (a multiplication and an addition two).
+double arithmetic_peak(int threads) {
+  constexpr int kChains = 16;
+  const long n = 1L << 22;
+  omp_set_num_threads(threads);
+  double best = 1e30, sink = 0.0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = clock::now();
+#pragma omp parallel reduction(+ : sink)
+    {
+      double x[kChains];
+      for (int j = 0; j < kChains; ++j) x[j] = 1.0 + 1e-3 * j;
+      const double a = 0.999999, b = 1e-7 * (1 + omp_get_thread_num());
+      for (long i = 0; i < n; ++i)
+        for (int j = 0; j < kChains; ++j) x[j] = x[j] * a + b;
+      for (int j = 0; j < kChains; ++j) sink += x[j];
+    }
+    best = std::min(best, seconds_since(t0));
+  }
+  if (!std::isfinite(sink)) throw std::runtime_error("bench: the multiply-add chains overflowed");
+  return threads * 2.0 * kChains * double(n) / best;
+}
+
 // The machine as the speed guard tells machines apart: processor model, cores, memory.
 std::string machine_description() {
   std::string model = "unknown processor", line;
@@ -116,10 +141,18 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
     std::cout << " " << t << " thread(s) " << std::fixed << std::setprecision(1) << bandwidth[t] / 1e9 << " GB/s;";
   }
   std::cout << "\n";
+  std::vector<double> peak(size_t(max_threads) + 1);
+  std::cout << "  arithmetic peak (multiply-add chains, as compiled):";
+  for (int t = 1; t <= max_threads; ++t) {
+    peak[t] = arithmetic_peak(t);
+    out["peak_gflop_per_s_" + std::to_string(t) + "t"] = peak[t] / 1e9;
+    std::cout << " " << t << " thread(s) " << std::fixed << std::setprecision(1) << peak[t] / 1e9 << " GFLOP/s;";
+  }
+  std::cout << "\n";
 
-  // Residual operators: the time of one evaluation, on 1 .. max_threads threads, against the time
-  // the bytes it streams take at the triad's bandwidth (the roofline of a kernel whose arithmetic
-  // intensity is far below the machine's balance).
+  // Residual operators: the time of one evaluation, on 1 .. max_threads threads, against the
+  // roofline: the time the bytes it streams take at the triad's bandwidth, and its flops as a
+  // fraction of the arithmetic peak.
   struct Operator {
     const char* name;
     flow::FlowConfig config;
@@ -132,11 +165,13 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
                                 {"venkatakrishnan_face", venkat_face},
                                 {"production", production},
                                 {"production_smooth", smooth}};
-  std::cout << "  residual         threads  ns/cell  bytes/cell  bound ns/cell  of bound  speed-up  |R|_1\n";
+  std::cout << "  residual         threads  ns/cell  bytes/cell  bound ns/cell  of bound  flops/cell  GFLOP/s  of peak  speed-up  |R|_1\n";
   bool identical = true;
   for (const Operator& op : operators) {
     flow::Residual residual(m, op.config);
     const double bytes = residual.streamed_bytes() / nc;
+    const flow::Residual::OperationCount count = residual.operation_count(q);
+    const double flops = count.flops / nc;  // (NaN: not counted)
     double ns1 = 0.0;
     for (int t = 1; t <= max_threads; ++t) {
       omp_set_num_threads(t);
@@ -151,10 +186,14 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
       const std::string key = std::string(op.name) + "_" + std::to_string(t) + "t";
       out["ns_per_cell_residual_" + key] = ns;
       out["bound_ns_per_cell_" + key] = bound;
-      std::printf("  %-20s %d %10.1f %10.0f %12.1f %9.2f %9.2f  %.17g\n", t == 1 ? op.name : "", t, ns, bytes,
-                  bound, bound / ns, ns1 / ns, l1_norm(r));
+      std::printf("  %-20s %d %10.1f %10.0f %12.1f %9.2f %11.0f %8.2f %8.2f %9.2f  %.17g\n", t == 1 ? op.name : "", t,
+                  ns, bytes, bound, bound / ns, flops, flops / ns, flops / ns * 1e9 / peak[t], ns1 / ns, l1_norm(r));
     }
     out["bytes_per_cell_residual_" + std::string(op.name)] = bytes;
+    if (std::isfinite(flops)) out["flops_per_cell_residual_" + std::string(op.name)] = flops;
+    if (op.config.scheme == flow::FluxScheme::VanLeer)
+      out["van_leer_sides_" + std::string(op.name)] = {
+          {"subsonic", count.subsonic_sides}, {"supersonic", count.supersonic_sides}, {"zero", count.zero_sides}};
     if (max_threads >= 2)
       out["speedup_2t_" + std::string(op.name)] = ns1 / out["ns_per_cell_residual_" + std::string(op.name) + "_2t"].get<double>();
   }

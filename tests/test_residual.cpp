@@ -540,3 +540,56 @@ TEST(TotalEnthalpy, IsTheFreeStreamsInAUniformStreamAndFindsTheCellThatIsNot) {
   EXPECT_EQ(d.cells_off_100_percent, 1);
   EXPECT_EQ(d.cells_off_10_percent, 1);  // the cool cell is off by less than 10 %
 }
+
+// The face loops compiled per setting (Residual::FaceMode) against the generic one, which the
+// limiter's recording evaluation takes with the same face values: the same residual, bit for bit.
+TEST(Residual, CompiledFaceLoopsGiveTheGenericLoopsResidual) {
+  const mesh::TetMesh m = perturbed_box();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  for (int setting = 0; setting < 3; ++setting) {
+    flow::FlowConfig c = far_field_everywhere(flow::FluxScheme::VanLeer, 12.0);
+    c.order = 2;
+    c.limiter = setting == 0 ? flow::Limiter::Minmod : flow::Limiter::Venkatakrishnan;
+    c.cell_limiter = setting == 2;
+    std::vector<flow::State> q(size_t(m.n_cells()), c.free_stream.state()), fast(q.size()), generic(q.size());
+    for (auto& s : q)
+      for (double& v : s) v *= 1.0 + jitter(rng);
+    flow::Residual residual(m, c);
+    residual.evaluate(q, {}, fast);
+    residual.freeze_limiter();
+    residual.evaluate(q, {}, generic);  // records: the generic loop
+    ASSERT_TRUE(residual.limiter_frozen());
+    EXPECT_EQ(fast, generic) << "setting " << setting;
+    EXPECT_GT(largest_difference(fast, std::vector<flow::State>(q.size(), flow::State{})), 1e-6);
+  }
+}
+
+// The operation count's van Leer branches at a uniform stream along x at Mach 4: a face side is
+// supersonic (towards the face) or contributes nothing where |4 n_x| >= 1, subsonic otherwise.
+TEST(Residual, OperationCountTakesVanLeersBranchOnEachFaceSide) {
+  const mesh::TetMesh m = perturbed_box();
+  flow::FlowConfig c = far_field_everywhere(flow::FluxScheme::VanLeer, 0.0);
+  const std::vector<flow::State> q(size_t(m.n_cells()), c.free_stream.state());
+  long subsonic = 0, supersonic = 0, zero = 0;
+  for (mesh::Index f = 0; f < m.n_faces(); ++f) {
+    const double mach_n = 4.0 * m.face_area[f].normalized().x();
+    for (double sgn : {1.0, -1.0}) (sgn * mach_n >= 1.0 ? supersonic : sgn * mach_n <= -1.0 ? zero : subsonic)++;
+  }
+  flow::Residual first(m, c);
+  const flow::Residual::OperationCount count1 = first.operation_count(q);
+  EXPECT_EQ(count1.subsonic_sides, subsonic);
+  EXPECT_EQ(count1.supersonic_sides, supersonic);
+  EXPECT_EQ(count1.zero_sides, zero);
+  EXPECT_GT(subsonic, 0);
+  EXPECT_GT(supersonic, 0);
+  c.order = 2;
+  c.limiter = flow::Limiter::Minmod;
+  const double minmod = flow::Residual(m, c).operation_count(q).flops;
+  c.limiter = flow::Limiter::Venkatakrishnan;
+  const double venkat = flow::Residual(m, c).operation_count(q).flops;
+  EXPECT_GT(minmod, count1.flops);
+  EXPECT_GT(venkat, minmod);
+  c.cell_limiter = c.smooth_limiter = true;
+  EXPECT_TRUE(std::isnan(flow::Residual(m, c).operation_count(q).flops));  // the smooth limiter's powers: not counted
+}

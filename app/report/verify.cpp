@@ -415,11 +415,15 @@ json report_verify(const fs::path& dir) {
                    pair("ns_per_cell_residual_note_1t", "ns_per_cell_residual_note_2t"),
                    pair("ns_per_cell_residual_production_1t", "ns_per_cell_residual_production_2t"),
                    fixed(number(x, "bound_ns_per_cell_production_1t") / number(x, "ns_per_cell_residual_production_1t"), 2),
+                   sig(number(x, "flops_per_cell_residual_production")) + " (" +
+                       fixed(number(x, "flops_per_cell_residual_production") / number(x, "ns_per_cell_residual_production_1t") /
+                                 number(x, "peak_gflop_per_s_1t"), 2) + ")",
                    pair("ns_per_cell_stage_1t", "ns_per_cell_stage_2t"),
                    sig(number(x, "seconds_per_dual_time_step_1b")), sig(number(x, "bytes_per_cell")), value_text(x["targets"])});
     }
     r.table({"mesh", "triad GB/s (2 threads)", "note's residual ns/cell (1 / 2 threads)",
              "production residual ns/cell (1 / 2 threads)", "production: of its bandwidth bound (1 thread)",
+             "production flops/cell (of the arithmetic peak, 1 thread)",
              "four-stage stage ns/cell (1 / 2 threads)", "dual-time step s (1 LU-SGS block)", "bytes/cell", "targets"},
             b);
     // The guard: against the last earlier call on the same machine.

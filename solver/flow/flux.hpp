@@ -108,6 +108,25 @@ inline State split_flux(FluxScheme scheme, const GasConstants& g, const Primitiv
   return {fp[0] + fm[0], fp[1] + fm[1], fp[2] + fm[2], fp[3] + fm[3], fp[4] + fm[4]};
 }
 
+// The floating-point operations of the kernels above, counted from their source: each +, -, *,
+// /, sqrt, abs, min and max one, a comparison none, constants (sgn = +-1 among them) folded.
+// van Leer per face side: the sound speed, Ubar and M (common), then the subsonic branch's
+// split flux, or the whole ALE flux where the side is supersonic towards the face, or nothing
+// where it is supersonic away from it; Steger-Warming has no branch.
+inline constexpr int kAleFluxFlops = 29;
+inline constexpr int kVanLeerCommonFlops = 10, kVanLeerSubsonicFlops = 36;
+inline constexpr int kStegerWarmingFlops = 91;
+inline constexpr int kSplitFluxSumFlops = 5;  // F+ + F-
+
+// Which branch van Leer's flux takes on one side (sgn as in van_leer), by its own test.
+enum class VanLeerBranch { Subsonic, Supersonic, Zero };
+inline VanLeerBranch van_leer_branch(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t,
+                                     double sgn) {
+  const double c = std::sqrt(g.gamma * w[4] / w[0]);
+  const double m = (w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t) / c;
+  return sgn * m >= 1.0 ? VanLeerBranch::Supersonic : sgn * m <= -1.0 ? VanLeerBranch::Zero : VanLeerBranch::Subsonic;
+}
+
 }  // namespace kernel
 
 }  // namespace ft::flow

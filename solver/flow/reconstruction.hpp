@@ -76,6 +76,11 @@ inline double venkatakrishnan(double delta, double diff, double eps2) {
   return delta == 0.0 ? 0.0 : venkatakrishnan_factor(delta, diff, eps2) * delta;
 }
 
+// Their floating-point operations, counted as flux.hpp's kernels are: minmod 2 abs, a min and
+// 2 multiplications; venkatakrishnan the test diff delta > 0, 5 for the numerator, 7 for the
+// denominator, the division and the product with delta.
+inline constexpr int kMinmodFlops = 5, kVenkatakrishnanFlops = 15;
+
 // The smallest of fractions num / den (den > 0, starting from 1), compared by cross-multiplication:
 // one division at the end instead of one per fraction. A NaN fraction is never taken (as
 // std::min(phi, NaN) keeps phi).
@@ -154,6 +159,7 @@ Limiter limiter_from_name(const std::string& name);  // "none" | "minmod" | "ven
 
 class NodalAverage {
  public:
+  long wall_nodes() const { return long(wall_node_.size()); }  // nodes on the slip wall
   enum class Weights { PseudoLaplacian, InverseDistance };
   // wall_tag: boundary tag whose nodes get a tangent velocity (-1: none).
   NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights = Weights::PseudoLaplacian);

@@ -519,6 +519,80 @@ double Residual::streamed_bytes() const {
   return bytes;
 }
 
+Residual::OperationCount Residual::operation_count(const std::vector<State>& q) {
+  OperationCount out;
+  const mesh::TetMesh& m = mesh_;
+  const double nc = m.n_cells(), nf = m.n_faces(), ni = m.n_interior_faces, nb = nf - ni;
+  const bool second = config_.order == 2, van_leer = config_.scheme == FluxScheme::VanLeer;
+  const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
+  if (second) prepare(q);
+  // The flux sides: van Leer's branch at each side's face state (as the face loop computes it).
+  double flux_sides = 0.0, far_field = 0.0, walls = 0.0;
+  for (mesh::Index f = 0; f < m.n_faces(); ++f) {
+    PrimitiveArray wl, wr;
+    face_states<FaceMode::Generic>(f, q, wl, wr);
+    const Vec3 n = m.face_area[f].normalized();
+    const bool interior = f < m.n_interior_faces;
+    const BoundaryKind kind = interior ? BoundaryKind::FarField : config_.boundary[m.boundary_tag[f - m.n_interior_faces]];
+    if (kind == BoundaryKind::SlipWall) {
+      walls += 1;
+      continue;
+    }
+    if (!interior) far_field += 1;
+    const PrimitiveArray& right = interior ? wr : w_inf_;
+    for (int side = 0; side < 2; ++side) {
+      const PrimitiveArray& w = side == 0 ? wl : right;
+      const kernel::VanLeerBranch b = kernel::van_leer_branch(gas_constants_, w, n, 0.0, side == 0 ? 1.0 : -1.0);
+      (b == kernel::VanLeerBranch::Subsonic ? out.subsonic_sides
+       : b == kernel::VanLeerBranch::Supersonic ? out.supersonic_sides : out.zero_sides)++;
+      flux_sides += van_leer ? kernel::kVanLeerCommonFlops +
+                                   (b == kernel::VanLeerBranch::Subsonic ? kernel::kVanLeerSubsonicFlops
+                                    : b == kernel::VanLeerBranch::Supersonic ? kernel::kAleFluxFlops : 0)
+                             : kernel::kStegerWarmingFlops;
+    }
+  }
+  // The face loop: |S| (6), 1 / |S| and the unit normal (4), the flux times |S| (5); the split
+  // flux's sum on interior and far-field faces, the slip wall's p n and p a_t (4).
+  double flops = nf * 15 + (ni + far_field) * kernel::kSplitFluxSumFlops + walls * 4 + flux_sides;
+  flops += nc * 4 * 5 * 2;  // the gather: four faces, five sums of a signed flux
+  if (!second) {
+    out.flops = flops + (ni * 2 + nb) * 13;  // to_primitive on each side (13)
+    return out;
+  }
+  if (config_.smooth_limiter || (config_.vector_limiter && !cell_scope)) return out;
+  // prepare: to_primitive (13), the internal-energy fraction (12) over eps_inf (1), the fade's
+  // ramp (4); the density fade (8).
+  flops += nc * (13 + 12 + 1 + 4 + (config_.density_fade > 0.0 ? 8 : 0));
+  // Nodal averages: a weighted sum of five values for each of a node's cells; the slip wall's
+  // normal velocity taken off (11 a wall node).
+  flops += double(m.node_cells.size()) * 5 * 2 + double(nodal_.wall_nodes()) * 11;
+  flops += nb * 5 * 3;  // boundary faces' mean nodal values (the neighbour beyond them)
+  const bool venkat = config_.limiter == Limiter::Venkatakrishnan;
+  const double local_eps = config_.local_limiter_epsilon ? 2 * 7 : 0;  // density and pressure's local scale
+  const double sides = ni * 2 + nb;
+  flops += sides * 10;  // GasConstants::admissible of each face state
+  if (cell_scope) {
+    // limit_cells: the neighbours' range (4 x 5 min and max), eps^2 (5, and the local scale),
+    // the four nodes' mean (20) and the four faces' increments (4 x 10), for each face and
+    // variable the bound and its fraction (13 Venkatakrishnan, 9 minmod), five divisions, and
+    // the four limited, faded face values (4 x 5 x 3).
+    const double vector_faces = 2 * 13 + 6 + 13;  // (the velocity as one vector: its length's factor)
+    const double per_face = config_.vector_limiter ? vector_faces : 5 * (venkat ? 13 : 9);
+    const double radius = config_.vector_limiter ? 4 * 10 : 0;
+    flops += nc * (4 * 5 * 2 + radius + (venkat ? 5 + local_eps : 0) + 20 + 4 * 10 + 4 * per_face + 5 + 4 * 5 * 3);
+  } else if (config_.limiter == Limiter::None) {
+    flops += nc * 20 + sides * (10 + 5 * 2);  // the nodes' means; per face side the increments, w + fade delta
+  } else {
+    // The nodes' means (20); per face side the increments (10), and per variable the difference
+    // to the neighbour, the limiter (and Venkatakrishnan's eps^2 from the volume and the smaller
+    // value) and w + fade phi delta.
+    const double per_variable = 1 + (venkat ? kVenkatakrishnanFlops + 2 : kMinmodFlops) + 2;
+    flops += nc * 20 + sides * (10 + 5 * per_variable + (venkat ? local_eps : 0));
+  }
+  out.flops = flops;
+  return out;
+}
+
 void Residual::save(io::CheckpointWriter& w) const {
   w.put("residual.first_order_cell", first_order_cell_);
   w.put("residual.first_order_count", first_order_count_);

@@ -168,6 +168,15 @@ class Residual {
   // each of its passes streams, read once (and written once), the repeated reads of a gather
   // not counted. Over the machine's memory bandwidth: the time no implementation can beat.
   double streamed_bytes() const;
+  // The floating-point operations of one evaluate() on a fixed mesh at state q, counted from the
+  // code (the kernels' counts in flux.hpp and reconstruction.hpp, the loops' in residual.cpp),
+  // with van Leer's branch taken on each face side at q; NaN where the smooth limiter's powers
+  // or the face-scope vector limiter make them uncounted. Runs the reconstruction at q.
+  struct OperationCount {
+    double flops = NAN;
+    long subsonic_sides = 0, supersonic_sides = 0, zero_sides = 0;  // van Leer's branches
+  };
+  OperationCount operation_count(const std::vector<State>& q);
   const FlowConfig& config() const { return config_; }
   const mesh::TetMesh& mesh() const { return mesh_; }
   // The free stream turned to another angle of attack (the trim solver's update): the far-field
