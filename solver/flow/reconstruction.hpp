@@ -56,6 +56,24 @@
 
 namespace ft::flow {
 
+// Eq. (9) on the face of a tetrahedron opposite its node k: the face centroid less the cell
+// centroid is ((x_1 + x_2 + x_3) / 3 - x_k) / 4 (x_1..x_3 the face's nodes), so the increment of
+// the nodal values' linear interpolant is ((w_1 + w_2 + w_3) / 3 - w_k) / 4 = (mean - w_k) / 3,
+// mean the four nodal values' mean (the interpolant at the cell centroid): one nodal value a
+// face once the cell's mean is known.
+inline PrimitiveArray face_increment(const PrimitiveArray& mean, const PrimitiveArray& node_k) {
+  constexpr double kThird = 1.0 / 3.0;
+  PrimitiveArray delta;
+  for (int v = 0; v < 5; ++v) delta[v] = (mean[v] - node_k[v]) * kThird;
+  return delta;
+}
+inline PrimitiveArray node_mean(const PrimitiveArray* const p[4]) {
+  PrimitiveArray mean;
+  for (int v = 0; v < 5; ++v) mean[v] = 0.25 * (((*p[0])[v] + (*p[1])[v]) + ((*p[2])[v] + (*p[3])[v]));
+  return mean;
+}
+
+// Eqs. (10)-(12): (sign x + sign y) / 2 min(|x|, |y|).
 inline double minmod(double x, double y) {
   return 0.5 * ((x > 0) - (x < 0) + (y > 0) - (y < 0)) * std::min(std::abs(x), std::abs(y));
 }

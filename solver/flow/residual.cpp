@@ -18,21 +18,6 @@ int32_t wall_tag(const FlowConfig& c) {
     if (c.boundary[t] == BoundaryKind::SlipWall) return t;
   return -1;
 }
-// eq. (9) for the face of a tetrahedron opposite its node k: the face centroid less the cell
-// centroid is ((x_1 + x_2 + x_3) / 3 - x_k) / 4 (x_1..x_3 the face's nodes), so the increment is
-// ((w_1 + w_2 + w_3) / 3 - w_k) / 4 = (mean - w_k) / 3, mean the four nodal values' mean: one
-// nodal value a face once the cell's mean is known.
-PrimitiveArray face_increment(const PrimitiveArray& mean, const PrimitiveArray& node_k) {
-  constexpr double kThird = 1.0 / 3.0;
-  PrimitiveArray delta;
-  for (int v = 0; v < 5; ++v) delta[v] = (mean[v] - node_k[v]) * kThird;
-  return delta;
-}
-PrimitiveArray node_mean(const PrimitiveArray* const p[4]) {
-  PrimitiveArray mean;
-  for (int v = 0; v < 5; ++v) mean[v] = 0.25 * (((*p[0])[v] + (*p[1])[v]) + ((*p[2])[v] + (*p[3])[v]));
-  return mean;
-}
 Vec3 velocity_part(const PrimitiveArray& w) { return {w[1], w[2], w[3]}; }
 }  // namespace
 

@@ -84,8 +84,8 @@ void SpringAnalogy::update_stiffness(const std::vector<mesh::Vec3>& x) {
     const double l = (x[m.edges[e][1]] - x[m.edges[e][0]]).norm();
     switch (model_) {
       case SpringModel::Linear: k_[e] = 1.0 / l; break;
-      case SpringModel::Torsional: k_[e] = std::pow(l, -2.0) / beta[e]; break;
-      case SpringModel::Note: k_[e] = (near_body_edge_[e] ? 5.0 : 1.0) * std::pow(l, -2.0) / beta[e]; break;
+      case SpringModel::Torsional: k_[e] = spring_stiffness(kPhi, beta[e], l); break;
+      case SpringModel::Note: k_[e] = spring_stiffness(near_body_edge_[e] ? kNearBodyPhi : kPhi, beta[e], l); break;
     }
   }
 }

@@ -20,6 +20,7 @@
 //
 // Two reference models for the deformation-limit study: plain linear springs (K = 1 / l, the
 // classic Batina model) and torsional springs without the near-body stiffening (phi = 1).
+#include <cmath>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -28,6 +29,11 @@
 #include "mesh/tet_mesh.hpp"
 
 namespace ft::motion {
+
+// Eq. 1's parameters: phi on the element layer touching the moving body and elsewhere, psi.
+inline constexpr double kNearBodyPhi = 5.0, kPhi = 1.0, kPsi = -2.0;
+// Eq. 1: the stiffness (phi / beta) l^psi of an edge of length l whose smallest facing angle is beta.
+inline double spring_stiffness(double phi, double beta, double l) { return phi * std::pow(l, kPsi) / beta; }
 
 enum class SpringModel { Linear, Torsional, Note };
 struct RigidCore {
