@@ -33,6 +33,7 @@ namespace {
 struct CaseArgs {
   std::string case_path, level, out;
   long max_steps = 0;  // run only: overrides dynamics.max_steps (0: the case's)
+  long max_iterations = 0;  // run only: overrides steady.max_iterations (0: the case's)
   bool resume = false;  // run only: continue from the output folder's checkpoint
   bool force = false;   // replace the outputs of another case's run in the output folder
   bool json = false;
@@ -57,6 +58,10 @@ ft::io::Case load(const CaseArgs& a) {
   if (a.max_steps > 0) {
     c.dynamics.max_steps = a.max_steps;
     c.resolved["dynamics"]["max_steps"] = a.max_steps;
+  }
+  if (a.max_iterations > 0) {
+    c.steady.max_iterations = a.max_iterations;
+    c.resolved["steady"]["max_iterations"] = a.max_iterations;
   }
   return c;
 }
@@ -204,6 +209,9 @@ int main(int argc, char** argv) {
                                         "angle, or a free or prescribed pitching run after a steady start)");
   add_case_args(run, run_args);
   run->add_option("--max-steps", run_args.max_steps, "Time steps at most, overriding dynamics.max_steps")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-iterations", run_args.max_iterations,
+                  "Steady iterations at most, overriding steady.max_iterations")
       ->check(CLI::PositiveNumber);
   run->add_flag("--resume", run_args.resume,
                 "Continue the motion run from the output folder's checkpoint.bin (after a stop, a "

@@ -48,6 +48,7 @@ gtest_discover_tests(mesher_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 50 ENVIRO
 # Bad inputs on the command line, and the table of what each gets (docs/bad_inputs.md).
 add_test(NAME bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
+add_test(NAME shipped_cases COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_cases_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 # make verify's resumption (verify/run_all.sh) with a stand-in for the programs: seconds.
 add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
 
@@ -57,11 +58,11 @@ add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh 
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --case ${CMAKE_SOURCE_DIR}/cases/note_case3.json --json)
 set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 
-set_tests_properties(cli bad_inputs bench_smoke PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
+set_tests_properties(cli bad_inputs bench_smoke shipped_cases PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 # The longest tests first (ctest starts the highest COST first; on a clean clone it has no
 # timings of its own yet): the command-line test alone is about half the suite's wall time.
 set_tests_properties(cli PROPERTIES COST 1000)
-set_tests_properties(bad_inputs verify_resume PROPERTIES COST 100)
+set_tests_properties(bad_inputs verify_resume shipped_cases PROPERTIES COST 100)
 
 # Headless rendering: its own executable, with the GLX shim compiled in and OSMesa linked first
 # (docs/platform.md), run with DISPLAY unset.

@@ -4,6 +4,7 @@
 set -u
 exe="$1"; src="$2"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+unset FREETRIM_MESH_CACHE  # (a caller's cache would take the place of the study folder's own; the checks set it where they test it)
 fails=0; passes=0
 check() {  # check NAME COMMAND... : the command must succeed
   local name="$1"; shift
