@@ -133,22 +133,22 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
             << m.n_nodes() << " nodes; production operator: the flow keys of " << case_path << "\n  machine: "
             << out["machine"].get<std::string>() << "\n";
 
-  std::vector<double> bandwidth(size_t(max_threads) + 1);
-  std::cout << "  memory bandwidth (STREAM triad, 3 x 128 MiB):";
-  for (int t = 1; t <= max_threads; ++t) {
-    bandwidth[t] = triad_bandwidth(t);
-    out["triad_gb_per_s_" + std::to_string(t) + "t"] = bandwidth[t] / 1e9;
-    std::cout << " " << t << " thread(s) " << std::fixed << std::setprecision(1) << bandwidth[t] / 1e9 << " GB/s;";
-  }
-  std::cout << "\n";
-  std::vector<double> peak(size_t(max_threads) + 1);
-  std::cout << "  arithmetic peak (multiply-add chains, as compiled):";
-  for (int t = 1; t <= max_threads; ++t) {
-    peak[t] = arithmetic_peak(t);
-    out["peak_gflop_per_s_" + std::to_string(t) + "t"] = peak[t] / 1e9;
-    std::cout << " " << t << " thread(s) " << std::fixed << std::setprecision(1) << peak[t] / 1e9 << " GFLOP/s;";
-  }
-  std::cout << "\n";
+  // A machine figure on 1 .. max_threads threads, printed and kept under key_<N>t (in units of 1e9).
+  auto per_thread = [&](const char* what, const char* key, const char* unit, double (*measure)(int)) {
+    std::vector<double> value(size_t(max_threads) + 1);
+    std::cout << "  " << what << ":";
+    for (int t = 1; t <= max_threads; ++t) {
+      value[t] = measure(t);
+      out[std::string(key) + "_" + std::to_string(t) + "t"] = value[t] / 1e9;
+      std::cout << " " << t << " thread(s) " << std::fixed << std::setprecision(1) << value[t] / 1e9 << " " << unit << ";";
+    }
+    std::cout << "\n";
+    return value;
+  };
+  const std::vector<double> bandwidth =
+      per_thread("memory bandwidth (STREAM triad, 3 x 128 MiB)", "triad_gb_per_s", "GB/s", triad_bandwidth);
+  const std::vector<double> peak =
+      per_thread("arithmetic peak (multiply-add chains, as compiled)", "peak_gflop_per_s", "GFLOP/s", arithmetic_peak);
 
   // Residual operators: the time of one evaluation, on 1 .. max_threads threads, against the
   // roofline: the time the bytes it streams take at the triad's bandwidth, and its flops as a
