@@ -13,10 +13,14 @@ endif()
 
 option(FREETRIM_NATIVE "Compile with -march=native (not portable)" OFF)
 option(FREETRIM_SANITIZE "Build with AddressSanitizer and UBSan (use with Debug)" OFF)
+option(FREETRIM_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 # Portable -O3 by default; warnings on everywhere.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(FREETRIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(FREETRIM_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -21,6 +21,8 @@ BUILD      ?= build
 BUILD_TYPE ?= Release
 NATIVE     ?= OFF
 SANITIZE   ?= OFF
+# make test WERROR=ON: compiler warnings are errors (CI builds so)
+WERROR     ?= OFF
 JOBS       ?= 2
 # make run STEPS=N: stop the free oscillation after N time steps (default: run to trim)
 STEPS      ?=
@@ -53,7 +55,7 @@ deps:
 
 configure: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DFREETRIM_NATIVE=$(NATIVE) \
-	  -DFREETRIM_SANITIZE=$(SANITIZE)
+	  -DFREETRIM_SANITIZE=$(SANITIZE) -DFREETRIM_WERROR=$(WERROR)
 
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)

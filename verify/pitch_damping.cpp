@@ -99,11 +99,11 @@ nlohmann::ordered_json pitch_damping(const Options& opt) {
     bool agree = false;
     if (free.value("available", false) && w_free > 0 && swing > 0) {
       const double step_forced = 2 * M_PI / w_free / steps_per_period;
-      auto forced_run = [&](int inner) {
+      auto forced_run = [&](int iterations) {
         const io::Case cp = make_case({{"flow", {{"alpha_deg", trim}}},
                                        {"dynamics", {{"mode", "prescribed"}, {"prescribed_shape", "sine"},
                                                      {"prescribed_omega", w_free}, {"prescribed_amplitude_deg", swing},
-                                                     {"time_step", step_forced}, {"inner_iterations", inner},
+                                                     {"time_step", step_forced}, {"inner_iterations", iterations},
                                                      {"max_steps", periods * steps_per_period}}}},
                                       "forced at k " + std::to_string(k));
         return dynamics::pitch_derivatives(run_motion(m, q_trim, cp), cp);

@@ -48,8 +48,8 @@ Integration integrate(double m, double beta, double g) {
     const double vr_next = vr + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
     const double vt_next = vt + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
     if (vt_next >= 0) {  // linear interpolation to V_theta = 0
-      const double s = vt / (vt - vt_next);
-      return {theta + s * h, vr + s * (vr_next - vr)};
+      const double fraction = vt / (vt - vt_next);
+      return {theta + fraction * h, vr + fraction * (vr_next - vr)};
     }
     theta += h;
     vr = vr_next;

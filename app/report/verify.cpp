@@ -336,7 +336,8 @@ json report_verify(const fs::path& dir) {
                          value_text(json(long(iterations))), sig(iterations * cells, 3), fixed(seconds, 1)});
     };
     double it = 0, sec = 0;
-    for (const auto& a : j.value("sweep", json::array())) it += number(a, "iterations"), sec += number(a, "seconds");
+    for (const auto& angle : j.value("sweep", json::array()))
+      it += number(angle, "iterations"), sec += number(angle, "seconds");
     row("static sweep: three angles from the free stream, quadratic zero of Cm", at(j, "static_trim_deg"), it, sec);
     const json t = at(j, "trim_solver");
     row("trim solver (dynamics.mode trim)", at(t, "alpha_trim_deg"), number(t, "iterations"), number(t, "seconds"));

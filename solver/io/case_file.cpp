@@ -117,8 +117,8 @@ void validate_object(const J& obj, const std::string& prefix, const std::string&
       validate_object(value, path, source);
     } else {
       std::set<std::string> siblings;
-      for (const auto& k : case_schema()) {
-        const std::string c = child_of(k.path, prefix);
+      for (const auto& entry : case_schema()) {
+        const std::string c = child_of(entry.path, prefix);
         if (!c.empty()) siblings.insert(c);
       }
       const std::string hint = closest_name(key, {siblings.begin(), siblings.end()});

@@ -45,7 +45,7 @@ inline constexpr double kVacuumFloor = 1e-8;    // relative to the free stream
 // A state left the admissible set (rho, p > 0, finite): names the cell, its position and when.
 class NonPhysicalState : public std::runtime_error {
  public:
-  NonPhysicalState(const std::string& what, mesh::Index cell) : std::runtime_error(what), cell(cell) {}
+  NonPhysicalState(const std::string& what, mesh::Index where) : std::runtime_error(what), cell(where) {}
   mesh::Index cell;
 };
 
