@@ -1,6 +1,7 @@
 // The flow solver's speed, measured and printed (not a timed test): the machine's memory
-// bandwidth, each residual operator against the bound that bandwidth sets, one four-stage
-// stage, the LU-SGS solve and a whole dual-time step of the production case.
+// bandwidth and arithmetic peak, each residual operator against the roofline they set (its
+// streamed bytes and counted flops per cell), one four-stage stage, the LU-SGS solve and a whole
+// dual-time step of the production case.
 #include "bench.hpp"
 
 #include <omp.h>
