@@ -350,6 +350,12 @@ int main(int argc, char** argv) {
     if (*bench) {
       const auto result = ft::app::run_bench(bench_level, bench_threads, bench_repeats, bench_case);
       if (bench_json) std::cout << result.dump() << "\n";
+      // The residuals must be the same bits on any number of threads (a race or an unordered sum
+      // breaks it): the one thing a benchmark can fail on.
+      if (result.value("identical_across_threads", false) != true) {
+        std::cerr << "error: bench: the residuals differ across thread counts\n";
+        return 1;
+      }
       return 0;
     }
   } catch (const ft::io::CaseError& e) {

@@ -54,9 +54,9 @@ add_test(NAME verify_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_all_test.sh 
 
 # The verification programs themselves (MMS, free-stream preservation, cones, moving meshes,
 # temporal order, ...) are `make verify`'s: `make verify QUICK=1` runs each on the coarse mesh
-# against its threshold (CI runs it after these tests). Here: the benchmark's contract only.
+# against its threshold (CI runs it after these tests). Here: the benchmark's contract only (its
+# exit code: the residuals the same bits on 1 and 2 threads).
 add_test(NAME bench_smoke COMMAND freetrim bench --level coarse --threads 2 --repeats 2 --case ${CMAKE_SOURCE_DIR}/cases/note_case3.json --json)
-set_tests_properties(bench_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"identical_across_threads\":true")
 
 set_tests_properties(cli bad_inputs bench_smoke shipped_cases PROPERTIES ENVIRONMENT "${FREETRIM_TEST_ENV}")
 # The longest tests first (ctest starts the highest COST first; on a clean clone it has no
