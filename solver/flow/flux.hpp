@@ -50,11 +50,20 @@ inline State ale_flux(const GasConstants& g, const PrimitiveArray& w, const Vec3
           ub * (energy + p) + p * a_t};
 }
 
+// The sound speed, Ubar and the normal Mach number M = Ubar / c of a face state, on which van
+// Leer's flux branches.
+struct NormalMach {
+  double c, ub, m;
+};
+inline NormalMach normal_mach(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t) {
+  const double c = std::sqrt(g.gamma * w[4] / w[0]);
+  const double ub = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t;
+  return {c, ub, ub / c};
+}
+
 inline State van_leer(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t, double sgn) {
   const double rho = w[0], p = w[4];
-  const double c = std::sqrt(g.gamma * p / rho);
-  const double ub = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t;
-  const double m = ub / c;
+  const auto [c, ub, m] = normal_mach(g, w, n, a_t);
   if (sgn * m >= 1.0) return ale_flux(g, w, n, a_t);
   if (sgn * m <= -1.0) return {0, 0, 0, 0, 0};
   const double m1 = m + sgn;
@@ -122,8 +131,7 @@ inline constexpr int kSplitFluxSumFlops = 5;  // F+ + F-
 enum class VanLeerBranch { Subsonic, Supersonic, Zero };
 inline VanLeerBranch van_leer_branch(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t,
                                      double sgn) {
-  const double c = std::sqrt(g.gamma * w[4] / w[0]);
-  const double m = (w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - a_t) / c;
+  const double m = normal_mach(g, w, n, a_t).m;
   return sgn * m >= 1.0 ? VanLeerBranch::Supersonic : sgn * m <= -1.0 ? VanLeerBranch::Zero : VanLeerBranch::Subsonic;
 }
 
