@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 
+#include "base/seconds_since.hpp"
 #include "adaptation.hpp"
 #include "case_geometry.hpp"
 #include "flow/gas.hpp"
@@ -197,7 +198,7 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
                                      {"parallel", 2}};
   io::write_file_atomic(dir + "/study.json", study.dump(2) + "\n");
   out["study"] = dir + "/study.json";
-  out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out["seconds"] = base::seconds_since(t0);
   io::write_file_atomic(dir + "/adapt.json", out.dump(2) + "\n");
   std::cout << "adapted mesh: " << out["cells"] << " cells (target " << std::lround(a.cells) << "), worst dihedral "
             << out["mesh"]["min_dihedral_deg"] << " deg; case " << case_path << "; its static trim: freetrim study "

@@ -15,8 +15,10 @@
 #include <iomanip>
 #include <iostream>
 
+#include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
 #include "flow/residual.hpp"
+#include "io/case_file.hpp"
 #include "motion/ale_geometry.hpp"
 #include "motion/rigid_motion.hpp"
 #include "run/steady.hpp"
@@ -30,7 +32,7 @@ namespace ft::app {
 namespace {
 
 using clock = std::chrono::steady_clock;
-double seconds_since(clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); }
+using base::seconds_since;
 
 // STREAM's triad a = b + s c (McCalpin) on arrays far larger than the caches, best of five, in
 // bytes per second with STREAM's count of 24 bytes an element (the write-allocate read of a not
@@ -104,12 +106,11 @@ double l1_norm(const std::vector<flow::State>& r) {
 
 nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int repeats, const std::string& case_path) {
   const io::Case production_case = io::load_case(case_path);
-  mesh::TetMesh m =
-      mesh::TetMesh::build(meshgen::generate_mesh(meshgen::reference_capsule_case(level)), "capsule " + level);
+  mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(io::reference_capsule_case(level)), "capsule " + level);
   const double nc = m.n_cells();
   // The note's operator: van Leer, eqs. (8)-(12) with minmod face by face, second order.
   flow::FlowConfig note;
-  note.free_stream = {4.0, 15.0, "freestream", note.gas};
+  note.free_stream = {4.0, 15.0, ReferenceVelocity::FreeStream, note.gas};
   note.order = 1;
   // The production operator: the flow keys of the case (the note cases': Venkatakrishnan's
   // limiter cell by cell, the density fade).

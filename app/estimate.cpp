@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "base/seconds_since.hpp"
 #include "newtonian.hpp"
 
 namespace ft::app {
@@ -12,7 +13,7 @@ namespace ft::app {
 nlohmann::ordered_json run_estimate(const io::Case& c) {
   const auto t0 = std::chrono::steady_clock::now();
   const meshgen::NewtonianEstimate e = meshgen::newtonian_estimate(c);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = base::seconds_since(t0);
   const double at = e.trim_deg.value_or(c.flow.alpha_deg);
   std::cout << "Modified Newtonian theory, " << c.name << " (" << c.geometry.body << ", M " << c.flow.mach << ", gamma "
             << c.flow.gamma << "): Cp_max " << std::setprecision(6) << e.cp_max << "\n";

@@ -2,7 +2,7 @@
 // `freetrim estimate CASE`: the modified-Newtonian Cm(alpha) of the case's body about its centre
 // of gravity at its Mach number (meshgen/newtonian.hpp), its stable trim angle and the slope
 // dCm/dalpha there, in well under a second: printed, and returned as JSON. The trim mode and
-// the critical damping of a free run (meshgen::with_damping_rule) start from the same figures.
+// the critical damping of a free run (meshgen::damping_from_rule) start from the same figures.
 #include <nlohmann/json.hpp>
 
 #include "io/case_file.hpp"

@@ -87,7 +87,9 @@ int cmd_run(const CaseArgs& a) {
   std::cout << "case " << c.source << ": " << c.geometry.body << " at Mach " << c.flow.mach << ", alpha "
             << c.flow.alpha_deg << " deg, " << c.flow.flux << " order " << c.flow.order << ", dynamics "
             << c.dynamics.mode << "; time made nondimensional with the "
-            << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed") << "\n";
+            << (c.flow.reference_velocity == ft::ReferenceVelocity::Sound ? "free-stream speed of sound"
+                                                                          : "free-stream speed")
+            << "\n";
   const std::string dir = out_dir(a, c);
   if (a.resume && !std::filesystem::exists(dir + "/checkpoint.bin")) {
     std::cerr << "error: --resume: no " << dir << "/checkpoint.bin (nothing to resume)\n";

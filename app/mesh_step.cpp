@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
 #include "io/mesh_files.hpp"
 #include "io/native_mesh.hpp"
@@ -26,9 +27,7 @@ double peak_rss_mib() {
 }
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using base::seconds_since;
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
   io::write_file_atomic(path, j.dump(2) + "\n");
 }
@@ -43,7 +42,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   const meshgen::MesherOptions opt = meshgen::mesher_options_from_case(c);
   meshgen::MesherTimings timings;
   // Gmsh's own .msh file goes to the output folder too, once the folder may be touched.
-  const bool gmsh = c.mesh.file.empty() && c.mesh.generator == "gmsh";
+  const bool gmsh = c.mesh.file.empty() && c.mesh.generator == MeshGenerator::Gmsh;
   const auto gmsh_tmp = gmsh ? std::make_unique<io::TemporaryFile>("freetrim_gmsh", ".msh") : nullptr;
   const std::string gmsh_file = gmsh ? gmsh_tmp->path() : "";
   mesh::RawMesh raw;
@@ -53,7 +52,7 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
     if (verbose) std::cout << "reading mesh " << source << "\n" << std::flush;
     raw = io::read_mesh_file(source);
   } else {
-    source = c.source + " (" + c.mesh.level + " mesh)";
+    source = c.source + " (" + word(c.mesh.level) + " mesh)";
     if (verbose)
       std::cout << "meshing " << body.name() << " (" << (gmsh ? "Gmsh" : "CGAL") << "), level " << c.mesh.level
                 << " (size scale " << c.mesh.size_scale << "), far field radius " << opt.farfield_radius << " D ...\n"
@@ -86,8 +85,8 @@ MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbo
   s["case"] = c.source;
   s["body"] = body.name();
   s["mesh_source"] = c.mesh.file.empty() ? "generated" : c.mesh.file;
-  s["level"] = c.mesh.file.empty() ? c.mesh.level : "file";
-  if (c.mesh.file.empty()) s["generator"] = c.mesh.generator;
+  s["level"] = c.mesh.file.empty() ? word(c.mesh.level) : "file";
+  if (c.mesh.file.empty()) s["generator"] = word(c.mesh.generator);
   s["size_scale"] = c.mesh.size_scale;
   s["nodes"] = m.n_nodes();
   s["cells"] = m.n_cells();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "base/seconds_since.hpp"
 #include "report/common.hpp"
 
 namespace ft::app {
@@ -30,7 +31,7 @@ nlohmann::ordered_json write_report(const std::string& dir_name) {
     if (!logs) throw std::runtime_error("report: " + dir_name + " holds no run, sweep, study or verification output");
     out = report::report_verify(dir);
   }
-  out["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out["seconds"] = base::seconds_since(t0);
   std::cout << "  wrote " << out["index"].get<std::string>() << " (" << report::sig(out["seconds"].get<double>(), 3)
             << " s)\n";
   return out;

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <cstring>
 
+#include "base/seconds_since.hpp"
 #include "bow_shock.hpp"
 #include "estimate.hpp"
 #include "newtonian.hpp"
@@ -160,7 +161,7 @@ std::string steady_fingerprint(const io::Case& c, long cells) {
   nlohmann::ordered_json f;
   for (const char* k : {"geometry", "mesh", "flow", "steady"}) f[k] = c.resolved[k];
   f["steady"].erase("start_from");
-  if (c.dynamics.mode == "trim") f["trim"] = c.resolved["trim"];  // its state is at the trim, not at alpha
+  if (c.dynamics.mode == BodyMotion::Trim) f["trim"] = c.resolved["trim"];  // its state is at the trim, not at alpha
   f["cells"] = cells;
   return f.dump();
 }
@@ -218,7 +219,8 @@ extern "C" void request_stop(int) { g_stop = 1; }
 void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
                 const std::string& dir, nlohmann::ordered_json& s, bool resume) {
   nlohmann::ordered_json damping;
-  const io::Case c = meshgen::with_damping_rule(as_given, damping);
+  io::Case c = as_given;
+  c.dynamics.damping = meshgen::damping_from_rule(as_given, damping);
   if (!damping.empty()) s["damping"] = damping;
   const std::string hist_path = dir + "/history_motion.csv";
   std::ofstream hist(hist_path, resume ? std::ios::app : std::ios::trunc);
@@ -227,7 +229,9 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
             "inner_drop_orders,alpha_band_deg,alpha_band_mean_deg,fit_trim_deg,fit_swing_deg\n";
   hist << std::setprecision(17);  // a resumed run's rows compare bit for bit
   std::cout << c.dynamics.mode << " motion from alpha " << c.flow.alpha_deg << " deg (time in D / U_ref, U_ref = "
-            << (c.flow.reference_velocity == "sound" ? "free-stream speed of sound" : "free-stream speed") << ") ...\n";
+            << (c.flow.reference_velocity == ReferenceVelocity::Sound ? "free-stream speed of sound"
+                                                                      : "free-stream speed")
+            << ") ...\n";
   const auto t0 = std::chrono::steady_clock::now();
   double last_line_t = -1, last_line_value = 0;  // for the progress line's estimate (|Cm| or the band)
   long first_step = -1;  // the step before this process's first row (a resumed run starts later)
@@ -243,6 +247,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
   if (c.dynamics.fields_every > 0 && !resume) write_series(0, 0.0);
   run::Checkpointing ck;
   ck.path = dir + "/checkpoint.bin";
+  ck.case_echo = c.resolved.dump();
   ck.every = c.dynamics.checkpoint_every;
   ck.resume = resume;
   ck.stop = &g_stop;
@@ -302,18 +307,19 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
                << std::flush;
           if (first_step < 0) first_step = r.step - 1;
           if (r.step % (10 * c.dynamics.history_every) == 1 || r.criterion) {
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double elapsed = base::seconds_since(t0);
             // Estimate: a free run's |Cm| (the band: alpha's swing) decays roughly exponentially; from
             // its decay since the last line, the time until it reaches dynamics.trim_cm_tol
             // (trim_band_deg), in wall minutes at the current pace.
             std::string estimate = "-";
             const double seconds_per_step = elapsed / double(r.step - first_step);
-            const bool band = c.dynamics.trim_criterion == "band", fit = c.dynamics.trim_criterion == "fit";
+            const bool band = c.dynamics.trim_criterion == TrimCriterionKind::Band,
+                       fit = c.dynamics.trim_criterion == TrimCriterionKind::Fit;
             const double v = fit ? r.fit_swing_deg : band ? r.band_deg : std::abs(r.cm);
             const double target = fit    ? c.dynamics.trim_fit_deg
                                   : band ? c.dynamics.trim_band_deg
                                          : c.dynamics.trim_cm_tol;
-            if (c.dynamics.mode == "free" && last_line_t >= 0 && r.t > last_line_t && v < last_line_value) {
+            if (c.dynamics.mode == BodyMotion::Free && last_line_t >= 0 && r.t > last_line_t && v < last_line_value) {
               const double rate = std::log(last_line_value / v) / (r.t - last_line_t);
               const double t_left = std::log(std::max(1.0, v / target)) / rate;
               const double dt_step = r.t / double(r.step);
@@ -338,8 +344,8 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
         ck);
     io::close_checked(hist, hist_path);
     const bool met = u.stopped_by == "criterion";
-    s["motion"] = {{"mode", c.dynamics.mode},
-                   {"mesh_motion", c.dynamics.mesh_motion},
+    s["motion"] = {{"mode", word(c.dynamics.mode)},
+                   {"mesh_motion", word(c.dynamics.mesh_motion)},
                    {"stopped_by", u.stopped_by},
                    {"steps", u.steps},
                    {"physical_time", u.t},
@@ -349,14 +355,14 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
                    {"dynamics_seconds", u.dynamics_seconds},
                    {"output_seconds", u.output_seconds},
                    {"max_gcl_residual", u.max_gcl_residual},
-                   {"time_integration", c.dynamics.time_integration},
+                   {"time_integration", word(c.dynamics.time_integration)},
                    {"inner_iterations_total", u.inner_iterations},
                    {"inner_iterations_max", u.inner_max},
                    {"steps_inner_not_converged", u.inner_not_converged},
                    {"final_alpha_deg", u.alpha_deg},
                    {"final_cm", u.cm}};
-    const bool band = c.dynamics.trim_criterion == "band";
-    s["motion"]["trim_criterion"] = c.dynamics.trim_criterion;
+    const bool band = c.dynamics.trim_criterion == TrimCriterionKind::Band;
+    s["motion"]["trim_criterion"] = word(c.dynamics.trim_criterion);
     // Alpha over the last dynamics.trim_band_time, whichever criterion stopped the run.
     auto number_or_null = [](double v) {
       return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v);
@@ -380,7 +386,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
     s["criterion_met"] = met;
     // At a stationary limit cycle the trim angle is the cycle's time mean (criterion_met stays
     // false: the band or eq. 13 did not hold).
-    const bool fit = c.dynamics.trim_criterion == "fit";
+    const bool fit = c.dynamics.trim_criterion == TrimCriterionKind::Fit;
     s["alpha_trim_deg"] = met       ? nlohmann::ordered_json(band  ? u.band_mean_deg
                                                              : fit ? u.fit_trim_deg
                                                                    : u.alpha_deg)
@@ -393,7 +399,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
     if (u.resumed_from >= 0) s["motion"]["resumed_from_step"] = u.resumed_from;
     s.erase("reason");
     s["status"] = "complete";
-    if (c.dynamics.mode == "free" && !met && !cycling) {
+    if (c.dynamics.mode == BodyMotion::Free && !met && !cycling) {
       s["status"] = "incomplete";
       s["reason"] = std::string(band  ? "settling band"
                                 : fit ? "fitted-oscillator criterion"
@@ -413,7 +419,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
     std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (flow " << u.flow_seconds
               << ", mesh motion " << u.motion_seconds << ", dynamics " << u.dynamics_seconds << ", output "
               << u.output_seconds << " s";
-    if (c.dynamics.time_integration == "dual_time")
+    if (c.dynamics.time_integration == TimeIntegration::DualTime)
       std::cout << "; " << u.inner_iterations << " pseudo-time iterations, at most " << u.inner_max << " in a step";
     std::cout << "): alpha " << u.alpha_deg << " deg, Cm " << u.cm << (met ? " (trim criterion met)" : "");
     if (cycling)
@@ -442,8 +448,8 @@ namespace {
 run::TrimSettings trim_settings(const io::Case& c, std::vector<flow::State>& q, flow::Residual& residual,
                                 nlohmann::ordered_json& out) {
   const meshgen::NewtonianEstimate e = meshgen::newtonian_estimate(c);
-  const bool from_estimate = c.trim.start == "estimate" && e.trim_deg.has_value();
-  if (c.trim.start == "estimate" && !e.trim_deg)
+  const bool from_estimate = c.trim.start == TrimStart::Estimate && e.trim_deg.has_value();
+  if (c.trim.start == TrimStart::Estimate && !e.trim_deg)
     std::cout << "trim: the modified-Newtonian estimate has no stable trim between 0 and 90 deg; starting at "
                  "flow.alpha_deg\n";
   const double start = run::trim_start_deg(c, e.trim_deg);
@@ -523,7 +529,7 @@ void start_and_move(const io::Case& c, const mesh::TetMesh& m, mesh::TetMesh& mo
     if (!start.empty())
       std::cout << "steady.start_from: " << start << " does not exist (yet): solving the steady start here\n";
     std::optional<run::TrimDriver> trim;
-    if (c.dynamics.mode == "trim") {
+    if (c.dynamics.mode == BodyMotion::Trim) {
       trim.emplace(trim_settings(c, q, residual, s["trim"]));
     } else {
       std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg ...\n";
@@ -588,11 +594,11 @@ void start_and_move(const io::Case& c, const mesh::TetMesh& m, mesh::TetMesh& mo
   const bool capped = s["steady"]["stopped_by"] == "max_iterations";
   s["status"] = capped ? "incomplete" : "complete";
   if (capped) s["reason"] = "not converged in steady.max_iterations";
-  if (c.dynamics.mode == "trim" && !capped && !(s["trim"]["converged"] == true)) {
+  if (c.dynamics.mode == BodyMotion::Trim && !capped && !(s["trim"]["converged"] == true)) {
     s["status"] = "incomplete";
     s["reason"] = "the trim angle's search had not converged";
   }
-  if (c.dynamics.mode != "fixed" && c.dynamics.mode != "trim") {
+  if (c.dynamics.mode != BodyMotion::Fixed && c.dynamics.mode != BodyMotion::Trim) {
     s["status"] = "running";  // what --resume reads if this process is killed
     s["mesh"] = mesh_summary;
     io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
@@ -613,7 +619,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
       throw io::CaseError("--resume: " + dir + "/summary.json is not the summary of a run with a steady start");
   }
   s["case"] = c.source;
-  s["reference_velocity"] = c.flow.reference_velocity;
+  s["reference_velocity"] = word(c.flow.reference_velocity);
   s["cells"] = m.n_cells();
   mesh::TetMesh moving = m;  // the unsteady modes move it
   {
@@ -637,8 +643,7 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
   s["mesh"] = mesh_summary;
   // The wall time of the solution (steady start and motion, over every resumed part; not the
   // meshing), whether it completed or failed.
-  s["solve_seconds"] = s.value("solve_seconds", 0.0) +
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
+  s["solve_seconds"] = s.value("solve_seconds", 0.0) + base::seconds_since(solve_start);
   io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
   std::cout << "freetrim run: " << s["status"].get<std::string>()
             << (s.contains("reason") ? ": " + s["reason"].get<std::string>() : "") << "\n  wrote " << dir

@@ -13,6 +13,7 @@
 #include "motion/spring_analogy.hpp"
 #include "run/static_trim.hpp"
 #include "run/steady.hpp"
+#include "run/unsteady.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::app {
@@ -27,9 +28,7 @@ mesh::TetMesh turned_mesh(const io::Case& c, const mesh::TetMesh& m0, const std:
   if (turn == "rigid") {
     motion::pitch_all(m0.x, cg, theta, m.x);
   } else {
-    motion::SpringAnalogy springs(m0, motion::spring_model_from_name(c.dynamics.spring_model), mesh::kBody,
-                                  c.dynamics.spring_iterations, c.dynamics.stiffness_interval,
-                                  {cg, c.dynamics.rigid_core_radius});
+    motion::SpringAnalogy springs = run::spring_analogy(m0, c);
     for (int k = 1; k <= kTurnRampSolves + kTurnHoldSolves; ++k) {
       const double th = theta * std::min(1.0, double(k) / kTurnRampSolves);
       springs.deform([&](const mesh::Vec3& p) -> mesh::Vec3 { return motion::pitched(p, cg, th) - p; }, m.x);
@@ -50,7 +49,7 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
     throw std::invalid_argument("sweep --turn " + turn + ": expected stream, springs or rigid");
   nlohmann::ordered_json out{{"case", c.source},
                              {"cells", m0.n_cells()},
-                             {"flux", c.flow.flux},
+                             {"flux", word(c.flow.flux)},
                              {"order", c.flow.order},
                              {"start", impulsive ? "impulsive" : "previous angle"},
                              {"turn", turn}};

@@ -9,7 +9,7 @@
 namespace ft::meshgen {
 
 namespace {
-geom::CapsuleParams capsule_params(const io::Case& c) {
+geom::CapsuleParams capsule_params(const CaseOptions& c) {
   const auto& g = c.geometry;
   geom::CapsuleParams p;
   p.nose_radius = g.nose_radius;
@@ -17,14 +17,14 @@ geom::CapsuleParams capsule_params(const io::Case& c) {
   p.shoulder_radius = g.shoulder_radius;
   p.cone_half_angle_deg = g.cone_half_angle_deg;
   p.cone_length = g.cone_length;
-  p.aft = g.aft == "flat" ? geom::CapsuleParams::Aft::Flat : geom::CapsuleParams::Aft::TangentSphere;
+  p.aft = g.aft == AftClosure::Flat ? geom::CapsuleParams::Aft::Flat : geom::CapsuleParams::Aft::TangentSphere;
   return p;
 }
 
-geom::AxisymmetricBody whole_body_from_case(const io::Case& c) {
+geom::AxisymmetricBody whole_body_from_case(const CaseOptions& c) {
   const auto& g = c.geometry;
-  if (g.body == "sphere") return geom::make_sphere(g.sphere_radius);
-  if (g.body == "cone") return geom::make_sharp_cone(g.sharp_cone_half_angle_deg, g.sharp_cone_length);
+  if (g.body == Body::Sphere) return geom::make_sphere(g.sphere_radius);
+  if (g.body == Body::Cone) return geom::make_sharp_cone(g.sharp_cone_half_angle_deg, g.sharp_cone_length);
   try {
     return geom::make_capsule(capsule_params(c));
   } catch (const std::invalid_argument& e) {
@@ -33,7 +33,7 @@ geom::AxisymmetricBody whole_body_from_case(const io::Case& c) {
 }
 }  // namespace
 
-geom::AxisymmetricBody body_from_case(const io::Case& c) {
+geom::AxisymmetricBody body_from_case(const CaseOptions& c) {
   geom::AxisymmetricBody body = whole_body_from_case(c);
   if (!c.mesh.outflow_plane_x) return body;
   const double x = *c.mesh.outflow_plane_x;
@@ -48,7 +48,7 @@ geom::AxisymmetricBody body_from_case(const io::Case& c) {
   return body.clipped_at(x);
 }
 
-MesherOptions mesher_options_from_case(const io::Case& c) {
+MesherOptions mesher_options_from_case(const CaseOptions& c) {
   MesherOptions o;
   o.farfield_centre = c.geometry.center_of_gravity;
   o.farfield_radius = c.mesh.farfield_radius;
@@ -105,8 +105,8 @@ MesherOptions mesher_options_from_case(const io::Case& c) {
   return o;
 }
 
-std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c) {
-  if (c.geometry.body != "capsule") return std::nullopt;
+std::optional<geom::ProfileSegment> shoulder_arc(const CaseOptions& c) {
+  if (c.geometry.body != Body::Capsule) return std::nullopt;
   try {
     return geom::capsule_shoulder(capsule_params(c));
   } catch (const std::invalid_argument& e) {
@@ -114,7 +114,7 @@ std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c) {
   }
 }
 
-std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const io::Case& c) {
+std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const CaseOptions& c) {
   const auto arc = shoulder_arc(c);
   if (!arc) return std::nullopt;
   // The body triangles' edges whose ends both lie on the arc's span (each inner edge is met

@@ -4,18 +4,19 @@
 
 #include "axisymmetric_body.hpp"
 #include "body_mesher.hpp"
-#include "io/case_file.hpp"
+#include "base/case_options.hpp"
+#include "io/case_error.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace ft::meshgen {
 
-geom::AxisymmetricBody body_from_case(const io::Case& c);
-MesherOptions mesher_options_from_case(const io::Case& c);
+geom::AxisymmetricBody body_from_case(const CaseOptions& c);
+MesherOptions mesher_options_from_case(const CaseOptions& c);
 // The capsule's shoulder arc (its meridian), or nothing for another body.
-std::optional<geom::ProfileSegment> shoulder_arc(const io::Case& c);
+std::optional<geom::ProfileSegment> shoulder_arc(const CaseOptions& c);
 // The shoulder arc's length over the mean length of the body edges that lie on it: how many edges
 // span it. Nothing for a body without a shoulder.
-std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const io::Case& c);
+std::optional<double> shoulder_edges_along(const mesh::TetMesh& m, const CaseOptions& c);
 // How many Mesh_3 size bounds an edge comes out long, about (the sizes are bounds on circumradii).
 inline constexpr double kEdgeOverBound = 1.5;
 // The case's body meshed with the case's options by the case's mesh.generator (CGAL Mesh_3 or
@@ -23,17 +24,14 @@ inline constexpr double kEdgeOverBound = 1.5;
 // that is given.
 // With a mesh cache (set_mesh_cache), a mesh is made once per geometry and mesh keys and read
 // back from the cache after that.
-mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings = nullptr, const std::string& msh_out = "");
+mesh::RawMesh generate_mesh(const CaseOptions& c, MesherTimings* timings = nullptr, const std::string& msh_out = "");
 // The same with the case's options already made (mesher_options_from_case(c)): a size field is
 // then read once.
-mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherTimings* timings,
+mesh::RawMesh generate_mesh(const CaseOptions& c, const MesherOptions& opt, MesherTimings* timings,
                             const std::string& msh_out);
 // The folder generate_mesh keeps its meshes in (empty: none, the default). The application sets
 // it from FREETRIM_MESH_CACHE; the library reads no environment.
 void set_mesh_cache(const std::string& folder);
-// The reference capsule (every default of the schema) at a mesh level: what the verifications
-// and the benchmark use.
-io::Case reference_capsule_case(const std::string& level);
 
 struct BodyFit {
   mesh::Index body_vertices = 0;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gmsh_mesher.hpp"
+#include "io/case_schema.hpp"
 #include "io/native_mesh.hpp"
 #include "io/temporary_file.hpp"
 
@@ -21,9 +22,9 @@ std::string g_mesh_cache;  // set_mesh_cache's folder
 
 // The case's generator on the case's body and options. Gmsh's mesh passes through a .msh file:
 // msh_path, or a temporary one removed after reading.
-mesh::RawMesh run_generator(const io::Case& c, const MesherOptions& opt, const std::string& msh_path,
+mesh::RawMesh run_generator(const CaseOptions& c, const MesherOptions& opt, const std::string& msh_path,
                             MesherTimings* timings) {
-  if (c.mesh.generator != "gmsh") return mesh_fluid_domain(body_from_case(c), opt, timings);
+  if (c.mesh.generator != MeshGenerator::Gmsh) return mesh_fluid_domain(body_from_case(c), opt, timings);
   if (!msh_path.empty()) return mesh_fluid_domain_gmsh(body_from_case(c), opt, msh_path, timings);
   const io::TemporaryFile tmp("freetrim_gmsh", ".msh");
   return mesh_fluid_domain_gmsh(body_from_case(c), opt, tmp.path(), timings);
@@ -36,15 +37,16 @@ mesh::RawMesh run_generator(const io::Case& c, const MesherOptions& opt, const s
 // next request reads it: the same bits, as the mesher is deterministic, without its seconds.
 void set_mesh_cache(const std::string& folder) { g_mesh_cache = folder; }
 
-mesh::RawMesh generate_mesh(const io::Case& c, MesherTimings* timings, const std::string& msh_out) {
+mesh::RawMesh generate_mesh(const CaseOptions& c, MesherTimings* timings, const std::string& msh_out) {
   return generate_mesh(c, mesher_options_from_case(c), timings, msh_out);
 }
 
-mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherTimings* timings,
+mesh::RawMesh generate_mesh(const CaseOptions& c, const MesherOptions& opt, MesherTimings* timings,
                             const std::string& msh_out) {
   const std::string& cache = g_mesh_cache;
   if (cache.empty()) return run_generator(c, opt, msh_out, timings);
-  nlohmann::ordered_json keys{{"geometry", c.resolved["geometry"]}, {"mesh", c.resolved["mesh"]}};
+  const nlohmann::ordered_json options = io::case_json(c);
+  nlohmann::ordered_json keys{{"geometry", options["geometry"]}, {"mesh", options["mesh"]}};
   if (!c.mesh.size_field.empty()) {  // the field's content, not only its name
     std::ifstream field(c.mesh.size_field, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(field)), std::istreambuf_iterator<char>());
@@ -54,7 +56,7 @@ mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherT
   std::ostringstream stem;
   stem << cache << "/mesh_" << std::hex << std::hash<std::string>{}(key);
   const std::string ftm = stem.str() + ".ftm", sidecar = stem.str() + ".json", msh = stem.str() + ".msh";
-  const bool gmsh = c.mesh.generator == "gmsh";
+  const bool gmsh = c.mesh.generator == MeshGenerator::Gmsh;
   std::ifstream in(sidecar);
   if (in) {
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
@@ -90,11 +92,6 @@ mesh::RawMesh generate_mesh(const io::Case& c, const MesherOptions& opt, MesherT
   std::filesystem::rename(tmp + ".json", sidecar);
   if (timings) *timings = t;
   return raw;
-}
-
-io::Case reference_capsule_case(const std::string& level) {
-  return io::parse_case(R"({"mesh": {"level": ")" + level + R"("}, "flow": {"reference_velocity": "freestream"}})",
-                        "reference capsule (" + level + " mesh)");
 }
 
 }  // namespace ft::meshgen

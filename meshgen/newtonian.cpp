@@ -52,7 +52,7 @@ NewtonianLoads newtonian_loads(const geom::AxisymmetricBody& body, const Eigen::
   return {force.x() / kArea, force.z() / kArea, moment.y() / kArea};
 }
 
-NewtonianEstimate newtonian_estimate(const io::Case& c) {
+NewtonianEstimate newtonian_estimate(const CaseOptions& c) {
   const geom::AxisymmetricBody body = body_from_case(c);
   const Eigen::Vector3d& cg = c.geometry.center_of_gravity;
   NewtonianEstimate e;
@@ -87,19 +87,20 @@ NewtonianEstimate newtonian_estimate(const io::Case& c) {
   return e;
 }
 
-io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out) {
-  if (c.dynamics.damping_rule == "value") return c;
+double damping_from_rule(const CaseOptions& c, nlohmann::ordered_json& out) {
+  if (c.dynamics.damping_rule == DampingRule::Value) return c.dynamics.damping;
   const NewtonianEstimate e = newtonian_estimate(c);
   if (!(e.slope_per_rad < 0) || !e.trim_deg)
-    throw io::CaseError(c.source + ": key \"dynamics.damping\": \"" + c.dynamics.damping_rule +
+    throw io::CaseError(c.source + ": key \"dynamics.damping\": \"" + word(c.dynamics.damping_rule) +
                         "\" needs a stable modified-Newtonian trim, and the estimate has none (slope " +
                         std::to_string(e.slope_per_rad) + " per rad): give the damping as a number");
-  const double speed = c.flow.reference_velocity == "sound" ? c.flow.mach : 1.0;
+  const double speed = c.flow.reference_velocity == ReferenceVelocity::Sound ? c.flow.mach : 1.0;
   const double stiffness = -0.5 * speed * speed * (M_PI / 4.0) * e.slope_per_rad;  // -q S D dCm/dalpha
   const double critical = 2.0 * std::sqrt(c.dynamics.inertia * stiffness);
   double zeta = 1.0, band = NAN;
-  if (c.dynamics.damping_rule == "optimal") {
-    band = c.dynamics.trim_criterion == "band" ? 0.5 * c.dynamics.trim_band_deg : c.dynamics.trim_fit_deg;
+  if (c.dynamics.damping_rule == DampingRule::Optimal) {
+    band =
+        c.dynamics.trim_criterion == TrimCriterionKind::Band ? 0.5 * c.dynamics.trim_band_deg : c.dynamics.trim_fit_deg;
     const double ratio = band / std::abs(c.flow.alpha_deg - *e.trim_deg);
     if (ratio < 1) {
       const double l = std::log(ratio);
@@ -109,10 +110,9 @@ io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out) {
   // The flow's own damping, -q S D dCm/d(omega), omega in U_ref / D: the motion's damping ratio is
   // the artificial and the flow's together.
   const double flow_damping = -0.5 * speed * speed * (M_PI / 4.0) * e.cm_q / speed;
-  io::Case d = c;
-  d.dynamics.damping = std::max(0.0, zeta * critical - flow_damping);
-  out = {{"rule", c.dynamics.damping_rule},
-         {"damping", d.dynamics.damping},
+  const double damping = std::max(0.0, zeta * critical - flow_damping);
+  out = {{"rule", word(c.dynamics.damping_rule)},
+         {"damping", damping},
          {"damping_ratio", zeta},
          {"critical_damping", critical},
          {"flow_damping_estimate", flow_damping},
@@ -121,12 +121,11 @@ io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out) {
          {"estimate_alpha_trim_deg", *e.trim_deg},
          {"from", "modified-Newtonian estimate"}};
   if (!std::isnan(band)) out["band_deg"] = band;
-  std::cout << "dynamics.damping " << c.dynamics.damping_rule << ": c = " << d.dynamics.damping
-            << " (the motion's damping "
+  std::cout << "dynamics.damping " << word(c.dynamics.damping_rule) << ": c = " << damping << " (the motion's damping "
             << "ratio " << zeta << " of the critical " << critical << " less the flow's own " << flow_damping
             << ", from the modified-Newtonian dCm/dalpha " << e.slope_per_rad << " per rad and Cm_q " << e.cm_q
             << ")\n";
-  return d;
+  return damping;
 }
 
 }  // namespace ft::meshgen

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "axisymmetric_body.hpp"
-#include "io/case_file.hpp"
+#include "base/case_options.hpp"
 
 namespace ft::meshgen {
 
@@ -45,14 +45,14 @@ struct NewtonianEstimate {
 };
 
 // For the case's body, centre of gravity, Mach number and gamma.
-NewtonianEstimate newtonian_estimate(const io::Case& c);
+NewtonianEstimate newtonian_estimate(const CaseOptions& c);
 
-// The case with dynamics.damping set from its rule ("critical" or "optimal"; a number stays as it
+// The damping c of dynamics.damping, set from its rule (critical or optimal; a number stays as it
 // is): the motion's damping 2 zeta sqrt(I_z k), k = -q S D dCm/dalpha, less the flow's own
 // -q S D Cm_q (D / V) (both from the estimate at its trim; no less than 0); zeta = 1 (critical),
 // or the damping ratio whose first overshoot exp(-pi zeta / sqrt(1 - zeta^2)) is the trim
 // criterion's band over the release's distance from the estimated trim (optimal: the quickest
 // settling of a second-order system into that band). What was chosen goes to `out`.
-io::Case with_damping_rule(const io::Case& c, nlohmann::ordered_json& out);
+double damping_from_rule(const CaseOptions& c, nlohmann::ordered_json& out);
 
 }  // namespace ft::meshgen

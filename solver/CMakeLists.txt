@@ -26,6 +26,8 @@ add_library(ft_core
   run/newton_krylov.cpp
   run/steady.cpp
   run/unsteady.cpp
+  run/unsteady_run.cpp
+  run/step_schemes.cpp
   dynamics/pitch_derivatives.cpp
 )
 target_include_directories(ft_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

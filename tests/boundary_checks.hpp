@@ -6,7 +6,7 @@
 
 #include "case_geometry.hpp"
 
-inline void expect_tagged_boundary_out_of_the_fluid(const ft::mesh::TetMesh& m, const ft::io::Case& c) {
+inline void expect_tagged_boundary_out_of_the_fluid(const ft::mesh::TetMesh& m, const ft::CaseOptions& c) {
   using namespace ft;
   const auto body = meshgen::body_from_case(c);
   const mesh::Vec3 centre = c.geometry.center_of_gravity;

@@ -27,10 +27,10 @@ std::string error_of(const std::string& text) {
 TEST(CaseFile, DefaultsComeFromTheSchemaAndAreEchoed) {
   const Case c = parse_case(kMinimal, "cases/minimal.json");
   EXPECT_EQ(c.name, "minimal");
-  EXPECT_EQ(c.geometry.body, "capsule");
+  EXPECT_EQ(c.geometry.body, ft::Body::Capsule);
   EXPECT_DOUBLE_EQ(c.flow.mach, 4.0);
   EXPECT_DOUBLE_EQ(c.geometry.center_of_gravity.z(), -0.035);
-  EXPECT_EQ(c.mesh.level, "medium");
+  EXPECT_EQ(c.mesh.level, ft::MeshLevel::Medium);
   EXPECT_DOUBLE_EQ(c.mesh.size_scale, 1.0);
   EXPECT_EQ(c.output.dir, "reports/runs/minimal");
   // Every schema key is in the echo, with the value in use.
@@ -46,6 +46,44 @@ TEST(CaseFile, DefaultsComeFromTheSchemaAndAreEchoed) {
   }
   EXPECT_EQ(c.resolved["flow"]["reference_velocity"], "freestream");
   EXPECT_EQ(c.resolved["mesh"]["size_scale"], 1.0);
+}
+
+// The key table binds every key to a member both ways: the typed options, written back as JSON,
+// are the echo (every key, each value equal). A case with every choice away from its default, so
+// that a key bound to the wrong member of the same type shows.
+TEST(CaseFile, EveryKeyReadsIntoItsMemberAndBack) {
+  const Case defaults = parse_case(kMinimal, "cases/minimal.json");
+  const Case varied = parse_case(R"({"name": "varied", "geometry": {"body": "sphere", "capsule": {"aft": "flat"}},
+      "mesh": {"level": "custom", "size_scale": 0.7, "outflow_plane_x": 0.5},
+      "flow": {"reference_velocity": "sound", "flux": "steger_warming", "limiter": "venkatakrishnan",
+               "limiter_scope": "cell", "velocity_limiting": "vector", "limiter_epsilon": "local",
+               "limiter_switches": "smooth", "reconstructed_variables": "conserved",
+               "nodal_weights": "inverse_distance", "energy_fade": false, "mach": 6.5, "alpha_deg": 21.25},
+      "steady": {"solver": "newton", "start_from": "a/steady_start.bin", "max_iterations": 1234},
+      "dynamics": {"mode": "prescribed", "damping": "optimal", "time_integration": "explicit",
+                   "inner_solver": "lu_sgs", "inner_limiter": "live", "trim_criterion": "fit",
+                   "mesh_motion": "rigid", "spring_model": "torsional", "prescribed_shape": "smooth_start",
+                   "max_steps": 77},
+      "trim": {"start": "case", "slope_per_rad": -0.1}, "output": {"dir": "out/v"}})",
+                                 "<string>");
+  for (const Case* c : {&defaults, &varied}) {
+    const nlohmann::ordered_json back = ft::io::case_json(*c);
+    for (const auto& k : ft::io::case_schema()) {
+      const nlohmann::ordered_json* want = ft::io::find_key(c->resolved, k.path);
+      const nlohmann::ordered_json* got = ft::io::find_key(back, k.path);
+      ASSERT_TRUE(want && got) << k.path;
+      EXPECT_EQ(*got, *want) << c->name << ": " << k.path;
+    }
+  }
+  EXPECT_EQ(varied.dynamics.damping_rule, ft::DampingRule::Optimal);
+  EXPECT_EQ(varied.flow.limiter, ft::LimiterKind::Venkatakrishnan);
+  EXPECT_EQ(varied.mesh.outflow_plane_x, 0.5);
+  EXPECT_EQ(varied.steady.max_iterations, 1234);
+  // A word and its enumerator are declared side by side: each word names its own value.
+  for (size_t i = 0; i < ft::OptionWords<ft::BodyMotion>::words.size(); ++i)
+    EXPECT_EQ(ft::word(*ft::from_word<ft::BodyMotion>(ft::OptionWords<ft::BodyMotion>::words[i])),
+              ft::OptionWords<ft::BodyMotion>::words[i]);
+  EXPECT_FALSE(ft::from_word<ft::BodyMotion>("Free"));
 }
 
 TEST(CaseFile, NamedLevelsSetTheSizeScale) {

@@ -15,7 +15,7 @@
 using namespace ft;
 
 namespace {
-io::Case capsule_case(const std::string& level) { return meshgen::reference_capsule_case(level); }
+io::Case capsule_case(const std::string& level) { return io::reference_capsule_case(level); }
 
 struct Meshed {
   mesh::RawMesh raw;

@@ -78,7 +78,7 @@ double max_deviation(const std::vector<flow::State>& q, const flow::State& qinf)
 // A Mach 4 stream at 10 deg, second order, far field all round.
 flow::FlowConfig uniform_stream() {
   flow::FlowConfig cfg;
-  cfg.free_stream = {4.0, 10.0, "freestream", cfg.gas};
+  cfg.free_stream = {4.0, 10.0, ReferenceVelocity::FreeStream, cfg.gas};
   cfg.order = 2;
   cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
   return cfg;

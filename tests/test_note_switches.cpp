@@ -22,7 +22,7 @@ namespace {
 
 flow::FlowConfig second_order_far_field() {
   flow::FlowConfig c;
-  c.free_stream = {4.0, 0.0, "freestream", c.gas};
+  c.free_stream = {4.0, 0.0, ReferenceVelocity::FreeStream, c.gas};
   c.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
   c.order = 2;
   return c;

@@ -21,7 +21,7 @@ namespace {
 flow::FlowConfig far_field_everywhere(flow::FluxScheme scheme, double alpha) {
   flow::FlowConfig c;
   c.scheme = scheme;
-  c.free_stream = {4.0, alpha, "freestream", c.gas};
+  c.free_stream = {4.0, alpha, ReferenceVelocity::FreeStream, c.gas};
   c.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
   return c;
 }
@@ -269,7 +269,7 @@ TEST(Limiter, VelocityLimitingCommutesWithARotation) {
   const double alpha = 23.0;
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(-alpha * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
   ASSERT_LT((turn * Eigen::Vector3d::UnitX() -
-             flow::FreeStream(4.0, alpha, "freestream", flow::Gas{}).velocity().normalized())
+             flow::FreeStream(4.0, alpha, ReferenceVelocity::FreeStream, flow::Gas{}).velocity().normalized())
                 .norm(),
             1e-15);
   mesh::RawMesh raw_back = raw;  // the problem turned back: the stream along x
@@ -279,7 +279,7 @@ TEST(Limiter, VelocityLimitingCommutesWithARotation) {
                       m_back = mesh::TetMesh::build(raw_back, "box", false);
 
   flow::FlowConfig cfg;
-  cfg.free_stream = {4.0, alpha, "freestream", cfg.gas};
+  cfg.free_stream = {4.0, alpha, ReferenceVelocity::FreeStream, cfg.gas};
   cfg.order = 2;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> noise(-0.2, 0.2);
@@ -301,7 +301,7 @@ TEST(Limiter, VelocityLimitingCommutesWithARotation) {
     a.cell_limiter = b.cell_limiter = cell_scope;
     a.vector_limiter = b.vector_limiter = velocity == Velocity::Vector;
     a.body_axes_limiter = b.body_axes_limiter = velocity == Velocity::BodyAxes;
-    b.free_stream = {4.0, 0.0, "freestream", cfg.gas};
+    b.free_stream = {4.0, 0.0, ReferenceVelocity::FreeStream, cfg.gas};
     flow::Residual ra(m, a), rb(m_back, b);
     rb.set_body_rotation(turn.transpose());  // the body turned back with the problem
     std::vector<flow::State> r(q.size()), r_back(q.size());

@@ -68,7 +68,7 @@ void write_box_run(const fs::path& d) {
   s.tag = [](const mesh::Vec3& c) { return c.x() < -0.5 + 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
   const mesh::TetMesh m = mesh::TetMesh::build(mesh::box_mesh(s), "box");
   io::write_vtu_mesh((d / "mesh.vtu").string(), m.to_raw());
-  flow::FreeStream fs{4.0, 15.0, "freestream", flow::Gas{}};
+  flow::FreeStream fs{4.0, 15.0, ReferenceVelocity::FreeStream, flow::Gas{}};
   std::vector<flow::State> q(size_t(m.n_cells()));
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
     const double x = m.cell_centroid[c].x();

@@ -46,7 +46,7 @@ constexpr double kReconvergeCmBand = 1e-10;
 nlohmann::ordered_json end_state(const io::Case& run_case, const mesh::TetMesh& m0, const mesh::TetMesh& m_end,
                                  const std::vector<flow::State>& q_end, double alpha_end) {
   io::Case c = run_case;
-  c.dynamics.mode = "fixed";
+  c.dynamics.mode = BodyMotion::Fixed;
   c.steady.freeze_limiter_after = 0;
   c.steady.max_iterations = kReconvergeIterations;
   c.steady.residual_orders = 12;
@@ -172,7 +172,7 @@ nlohmann::ordered_json consistency(const Options& opt) {
   for (double a : alphas) {
     io::Case cs = make_case("springs");
     cs.flow.alpha_deg = a;
-    cs.dynamics.mode = "fixed";
+    cs.dynamics.mode = BodyMotion::Fixed;
     mesh::TetMesh m = m0;
     flow::Residual residual(m, run::flow_config_from_case(cs));
     const run::SteadyResult r = run::solve_steady(residual, q, cs);  // from the previous angle

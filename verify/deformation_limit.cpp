@@ -23,7 +23,7 @@ namespace ft::verify {
 nlohmann::ordered_json deformation_limit(const Options& opt) {
   const std::string level = opt.level.empty() ? "medium" : opt.level;
   const double increment_deg = 0.25, required_deg = 25.0;
-  const io::Case c = meshgen::reference_capsule_case(level);
+  const io::Case c = io::reference_capsule_case(level);
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
   const mesh::Vec3 cg = c.geometry.center_of_gravity;
   std::cout << "deformation-limit: body of the " << level << " capsule mesh (" << m0.n_cells()
@@ -34,11 +34,14 @@ nlohmann::ordered_json deformation_limit(const Options& opt) {
                              {"required_valid_to_deg", required_deg}};
   const double core = io::load_case(validation_case("note_case3.json")).dynamics.rigid_core_radius;
   bool passed = true;
-  for (const std::string model : {"linear", "torsional", "note", "note_rigid_core"}) {
+  const std::pair<std::string, motion::SpringModel> models[] = {{"linear", motion::SpringModel::Linear},
+                                                                {"torsional", motion::SpringModel::Torsional},
+                                                                {"note", motion::SpringModel::Note},
+                                                                {"note_rigid_core", motion::SpringModel::Note}};
+  for (const auto& [model, spring_model] : models) {
     const bool cored = model == "note_rigid_core";
     if (cored && !(core > 0)) continue;  // the note cases use no core: the note row is theirs
-    motion::SpringAnalogy springs(m0, motion::spring_model_from_name(cored ? "note" : model), mesh::kBody, 4, 20,
-                                  {cg, cored ? core : 0.0});
+    motion::SpringAnalogy springs(m0, spring_model, mesh::kBody, 4, 20, {cg, cored ? core : 0.0});
     mesh::TetMesh m = m0;
     std::vector<mesh::Vec3> x;
     double first_invalid = NAN;

@@ -108,7 +108,8 @@ nlohmann::ordered_json frame_invariance(const Options& opt) {
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c0), "capsule " + level);
   std::cout << "frame invariance: " << level << " capsule mesh (" << m0.n_cells() << " cells), note case 3's flow at "
             << alpha << " deg: (a) the stream turned, (b) the mesh turned rigidly about the centre of gravity; "
-            << c0.steady.solver << ", at most " << c0.steady.max_iterations << " iterations from the free stream\n";
+            << word(c0.steady.solver) << ", at most " << c0.steady.max_iterations
+            << " iterations from the free stream\n";
   nlohmann::ordered_json out{{"name", "frame-invariance"}, {"level", level},         {"cells", m0.n_cells()},
                              {"alpha_deg", alpha},         {"tolerance_cm", tol_cm}, {"tolerance_field", tol_field}};
   bool invariant[3] = {false, false, false};

@@ -16,7 +16,7 @@ nlohmann::ordered_json freestream_fixed(const Options& opt) {
   const long steps = opt.steps > 0 ? opt.steps : 1000;
   const double threshold = 1e-13;
   const mesh::TetMesh m =
-      mesh::TetMesh::build(meshgen::generate_mesh(meshgen::reference_capsule_case(level)), "capsule " + level);
+      mesh::TetMesh::build(meshgen::generate_mesh(io::reference_capsule_case(level)), "capsule " + level);
   std::cout << "free-stream preservation, fixed " << level << " capsule mesh (" << m.n_cells()
             << " cells, wall replaced by far field), " << steps << " steps, order 2\n";
   nlohmann::ordered_json out{{"name", "freestream-fixed"},
@@ -27,7 +27,7 @@ nlohmann::ordered_json freestream_fixed(const Options& opt) {
   double worst = 0;
   for (double alpha : {15.0, -67.0, 180.0}) {
     flow::FlowConfig cfg;
-    cfg.free_stream = {4.0, alpha, "freestream", cfg.gas};
+    cfg.free_stream = {4.0, alpha, ReferenceVelocity::FreeStream, cfg.gas};
     cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
     cfg.order = 2;
     flow::Residual res(m, cfg);

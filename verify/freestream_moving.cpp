@@ -51,7 +51,7 @@ constexpr int kDualFactor = 10, kDualIterations = 5;
 
 MovingRun run_moving(mesh::TetMesh m, const Motion& motion, bool gcl, bool dual, long steps, double dt_cfl) {
   flow::FlowConfig cfg;
-  cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
+  cfg.free_stream = {4.0, 15.0, ReferenceVelocity::FreeStream, cfg.gas};
   cfg.boundary = {flow::BoundaryKind::FarField, flow::BoundaryKind::FarField, flow::BoundaryKind::FarField};
   cfg.order = 2;
   flow::Residual residual(m, cfg);
@@ -99,7 +99,7 @@ nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only) {
   const std::string level = opt.level.empty() ? "medium" : opt.level;
   const long steps = opt.steps > 0 ? opt.steps : 1000;
   const double threshold = 1e-12, control_threshold = 1e-6, gcl_threshold = 1e-13;
-  const io::Case c = meshgen::reference_capsule_case(level);
+  const io::Case c = io::reference_capsule_case(level);
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
   const mesh::Vec3 cg = c.geometry.center_of_gravity;
   const std::string name = gcl_only ? "gcl" : "freestream-moving";
@@ -110,7 +110,7 @@ nlohmann::ordered_json freestream_moving(const Options& opt, bool gcl_only) {
   double dt = 0;
   {
     flow::FlowConfig cfg;
-    cfg.free_stream = {4.0, 15.0, "freestream", cfg.gas};
+    cfg.free_stream = {4.0, 15.0, ReferenceVelocity::FreeStream, cfg.gas};
     flow::Residual r(m0, cfg);
     std::vector<flow::State> q(size_t(m0.n_cells()), cfg.free_stream.state());
     std::vector<double> lambda(q.size()), dts(q.size());

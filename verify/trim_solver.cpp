@@ -116,23 +116,23 @@ nlohmann::ordered_json trim_solver(const Options& opt) {
       nlohmann::json j = validation_case_json(name);
       j.merge_patch({{"mesh", {{"level", level}}}, {"dynamics", {{"checkpoint_every", 0}, {"fields_every", 0}}}});
       nlohmann::ordered_json damping;
-      const io::Case cf = meshgen::with_damping_rule(
-          io::parse_case(j.dump(), validation_case(name) + " (trim solver's table, " + level + " capsule)"), damping);
+      io::Case cf = io::parse_case(j.dump(), validation_case(name) + " (trim solver's table, " + level + " capsule)");
+      cf.dynamics.damping = meshgen::damping_from_rule(cf, damping);
       mesh::TetMesh moving = m;
       flow::Residual rf(moving, run::flow_config_from_case(cf));
       std::vector<flow::State> qf(size_t(m.n_cells()), rf.config().free_stream.state());
       const run::SteadyResult rs = run::solve_steady(rf, qf, cf);
       const run::UnsteadyResult u = run::run_unsteady(rf, moving, qf, cf, nullptr);
       const bool met = u.stopped_by == "criterion";
-      const double alpha = cf.dynamics.trim_criterion == "fit" ? u.fit_trim_deg : u.band_mean_deg;
+      const double alpha = cf.dynamics.trim_criterion == TrimCriterionKind::Fit ? u.fit_trim_deg : u.band_mean_deg;
       std::cout << std::setprecision(8) << "  free run " << name << " (damping " << cf.dynamics.damping << ", "
-                << cf.dynamics.trim_criterion << "): " << alpha << " deg, " << std::setprecision(4) << rs.iterations
-                << " steady iterations + " << u.steps << " steps (" << u.inner_iterations << " inner iterations), "
-                << rs.seconds + u.wall_seconds << " s, " << u.stopped_by << "\n"
+                << word(cf.dynamics.trim_criterion) << "): " << alpha << " deg, " << std::setprecision(4)
+                << rs.iterations << " steady iterations + " << u.steps << " steps (" << u.inner_iterations
+                << " inner iterations), " << rs.seconds + u.wall_seconds << " s, " << u.stopped_by << "\n"
                 << std::flush;
       free_runs.push_back({{"case", name},
                            {"damping", cf.dynamics.damping},
-                           {"trim_criterion", cf.dynamics.trim_criterion},
+                           {"trim_criterion", word(cf.dynamics.trim_criterion)},
                            {"alpha_trim_deg", met ? nlohmann::ordered_json(alpha) : nlohmann::ordered_json()},
                            {"stopped_by", u.stopped_by},
                            {"steady_iterations", rs.iterations},

@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/seconds_since.hpp"
+
 namespace ft::app::report {
 
 namespace fs = std::filesystem;
@@ -100,7 +102,7 @@ class Page {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       render((dir_ / file).string());
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double s = base::seconds_since(t0);
       shown(file, caption, is_video);
       pictures_.push_back({{"file", file}, {"seconds", s}});
       picture_seconds_ += s;

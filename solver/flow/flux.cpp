@@ -26,12 +26,6 @@ State steger_warming_minus(const Gas& gas, const State& q, const Vec3& n, double
   return kernel::steger_warming(GasConstants(gas), to_primitive(gas, q), n, a_t, -1.0);
 }
 
-FluxScheme flux_scheme_from_name(const std::string& name) {
-  if (name == "van_leer") return FluxScheme::VanLeer;
-  if (name == "steger_warming") return FluxScheme::StegerWarming;
-  throw std::invalid_argument("unknown flux splitting '" + name + "'");
-}
-
 State split_flux(FluxScheme scheme, const Gas& gas, const State& ql, const State& qr, const Vec3& n, double a_t) {
   return kernel::split_flux(scheme, GasConstants(gas), to_primitive(gas, ql), to_primitive(gas, qr), n, a_t);
 }

@@ -31,7 +31,6 @@ State steger_warming_plus(const Gas& gas, const State& q, const Vec3& n, double 
 State steger_warming_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 
 enum class FluxScheme { VanLeer, StegerWarming };
-FluxScheme flux_scheme_from_name(const std::string& name);  // "van_leer" | "steger_warming"
 
 // The interface flux of eq. (7): F+(Q_L) + F-(Q_R), Q_L on the side n points away from.
 State split_flux(FluxScheme scheme, const Gas& gas, const State& ql, const State& qr, const Vec3& n, double a_t);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <string>
 
+#include "base/case_options.hpp"
+
 namespace ft::flow {
 
 using Vec3 = Eigen::Vector3d;
@@ -84,11 +86,13 @@ struct GasConstants {
 // The free stream at angle of attack alpha (body axes, capsule.md): V = |V| (cos a, 0, sin a).
 struct FreeStream {
   double mach, alpha_deg;
-  std::string reference_velocity;  // "freestream" or "sound"
+  ReferenceVelocity reference_velocity;  // the speed that makes time nondimensional
   Gas gas;
 
-  double speed() const { return reference_velocity == "sound" ? mach : 1.0; }
-  double pressure() const { return reference_velocity == "sound" ? 1.0 / gas.gamma : 1.0 / (gas.gamma * mach * mach); }
+  double speed() const { return reference_velocity == ReferenceVelocity::Sound ? mach : 1.0; }
+  double pressure() const {
+    return reference_velocity == ReferenceVelocity::Sound ? 1.0 / gas.gamma : 1.0 / (gas.gamma * mach * mach);
+  }
   Vec3 velocity() const {
     const double a = alpha_deg * M_PI / 180.0;
     return speed() * Vec3(std::cos(a), 0.0, std::sin(a));

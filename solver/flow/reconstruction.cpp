@@ -5,13 +5,6 @@
 
 namespace ft::flow {
 
-Limiter limiter_from_name(const std::string& name) {
-  if (name == "none") return Limiter::None;
-  if (name == "minmod") return Limiter::Minmod;
-  if (name == "venkatakrishnan") return Limiter::Venkatakrishnan;
-  throw std::invalid_argument("unknown limiter '" + name + "'");
-}
-
 NodalAverage::NodalAverage(const mesh::TetMesh& m, int32_t wall_tag, Weights weights, bool clip, bool conserved)
     : mesh_(m),
       weight_(m.node_cells.size()),

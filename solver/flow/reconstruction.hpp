@@ -169,7 +169,6 @@ inline double fade_ramp(double t, bool smooth) {
 }
 
 enum class Limiter { None, Minmod, Venkatakrishnan };
-Limiter limiter_from_name(const std::string& name);  // "none" | "minmod" | "venkatakrishnan"
 
 class NodalAverage {
  public:

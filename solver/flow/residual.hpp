@@ -49,7 +49,7 @@ inline constexpr double kDensityFadeSpan = 2.5;
 struct FlowConfig {
   Gas gas;
   FluxScheme scheme = FluxScheme::VanLeer;
-  FreeStream free_stream{4.0, 0.0, "freestream", Gas{}};
+  FreeStream free_stream{4.0, 0.0, ReferenceVelocity::FreeStream, Gas{}};
   // Kind of each boundary tag (index = tag): body is a slip wall, far field is far field.
   std::array<BoundaryKind, 3> boundary{BoundaryKind::FarField, BoundaryKind::SlipWall, BoundaryKind::FarField};
   int order = 1;                      // 1: cell values on faces; 2: reconstruction of eqs. (8)-(9)

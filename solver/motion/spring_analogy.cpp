@@ -6,13 +6,6 @@
 
 namespace ft::motion {
 
-SpringModel spring_model_from_name(const std::string& name) {
-  if (name == "linear") return SpringModel::Linear;
-  if (name == "torsional") return SpringModel::Torsional;
-  if (name == "note") return SpringModel::Note;
-  throw std::invalid_argument("unknown spring model '" + name + "' (linear, torsional, note)");
-}
-
 SpringAnalogy::SpringAnalogy(const mesh::TetMesh& m, SpringModel model, int32_t moving_tag, int jacobi_iterations,
                              int stiffness_interval, RigidCore core)
     : mesh_(m),

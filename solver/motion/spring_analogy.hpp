@@ -40,7 +40,6 @@ struct RigidCore {
   mesh::Vec3 centre{0, 0, 0};
   double radius = 0;  // 0: none
 };
-SpringModel spring_model_from_name(const std::string& name);  // linear | torsional | note
 
 class SpringAnalogy {
  public:

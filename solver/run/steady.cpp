@@ -8,22 +8,25 @@
 #include <iostream>
 #include <optional>
 
+#include "base/seconds_since.hpp"
 #include "newton_krylov.hpp"
 #include "time/lu_sgs.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::run {
 
-flow::FlowConfig flow_config_from_case(const io::Case& c) {
+flow::FlowConfig flow_config_from_case(const CaseOptions& c) {
   flow::FlowConfig cfg;
   cfg.gas = flow::Gas{c.flow.gamma};
-  cfg.scheme = flow::flux_scheme_from_name(c.flow.flux);
+  cfg.scheme = c.flow.flux == Flux::VanLeer ? flow::FluxScheme::VanLeer : flow::FluxScheme::StegerWarming;
   cfg.free_stream = {c.flow.mach, c.flow.alpha_deg, c.flow.reference_velocity, cfg.gas};
   cfg.order = c.flow.order;
-  cfg.limiter = flow::limiter_from_name(c.flow.limiter);
+  cfg.limiter = c.flow.limiter == LimiterKind::Minmod            ? flow::Limiter::Minmod
+                : c.flow.limiter == LimiterKind::Venkatakrishnan ? flow::Limiter::Venkatakrishnan
+                                                                 : flow::Limiter::None;
   cfg.limiter_k = c.flow.limiter_k;
-  cfg.local_limiter_epsilon = c.flow.limiter_epsilon == "local";
-  cfg.smooth_limiter = c.flow.limiter_switches == "smooth";
+  cfg.local_limiter_epsilon = c.flow.limiter_epsilon == LimiterEpsilon::Local;
+  cfg.smooth_limiter = c.flow.limiter_switches == LimiterSwitches::Smooth;
   cfg.density_fade = c.flow.density_fade;
   cfg.energy_fade = c.flow.energy_fade;
   cfg.face_fallback = c.flow.face_fallback;
@@ -31,13 +34,14 @@ flow::FlowConfig flow_config_from_case(const io::Case& c) {
   cfg.hold_first_order = c.flow.hold_first_order;
   cfg.vacuum_fix = c.flow.vacuum_fix;
   cfg.wall_velocity_projection = c.flow.wall_velocity_projection;
-  cfg.nodal_weights = c.flow.nodal_weights == "inverse_distance" ? flow::NodalAverage::Weights::InverseDistance
-                                                                 : flow::NodalAverage::Weights::PseudoLaplacian;
+  cfg.nodal_weights = c.flow.nodal_weights == NodalWeights::InverseDistance
+                          ? flow::NodalAverage::Weights::InverseDistance
+                          : flow::NodalAverage::Weights::PseudoLaplacian;
   cfg.nodal_weight_clipping = c.flow.nodal_weight_clipping;
-  cfg.conserved_reconstruction = c.flow.reconstructed_variables == "conserved";
-  cfg.cell_limiter = c.flow.limiter_scope == "cell";
-  cfg.vector_limiter = c.flow.velocity_limiting == "vector";
-  cfg.body_axes_limiter = c.flow.velocity_limiting == "body_axes";
+  cfg.conserved_reconstruction = c.flow.reconstructed_variables == ReconstructedVariables::Conserved;
+  cfg.cell_limiter = c.flow.limiter_scope == LimiterScope::Cell;
+  cfg.vector_limiter = c.flow.velocity_limiting == VelocityLimiting::Vector;
+  cfg.body_axes_limiter = c.flow.velocity_limiting == VelocityLimiting::BodyAxes;
   return cfg;
 }
 
@@ -53,7 +57,7 @@ double rms_density_residual(const mesh::TetMesh& m, const std::vector<flow::Stat
 }
 }  // namespace
 
-SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c,
+SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const CaseOptions& c,
                           const std::function<void(const HistoryRow&)>& progress, TrimDriver* trim) {
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TetMesh& m = residual.mesh();
@@ -61,8 +65,8 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   timestep::RungeKutta4 rk(residual);
   std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
   // LU-SGS (time/lu_sgs.hpp) with no physical term: R* = R, the diagonal V / dtau + 1/2 sum lambda.
-  const bool newton_solver = c.steady.solver == "newton";
-  const bool lu_sgs = c.steady.solver == "lu_sgs" || newton_solver;
+  const bool newton_solver = c.steady.solver == SteadySolver::Newton;
+  const bool lu_sgs = c.steady.solver == SteadySolver::LuSgs || newton_solver;
   std::optional<NewtonKrylov> newton;
   bool newton_on = false;
   double r_newton_start = 0, r_before = 0;
@@ -169,7 +173,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     if (long(cm_window.size()) > c.steady.cm_window) cm_window.pop_front();
     const auto [lo, hi] = std::minmax_element(cm_window.begin(), cm_window.end());
     const bool in_band = long(cm_window.size()) == c.steady.cm_window && *hi - *lo <= c.steady.cm_tolerance;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = base::seconds_since(t0);
     const HistoryRow row{it + 1,
                          r,
                          out.loads.ca,
@@ -212,7 +216,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   if (out.stopped_by.empty()) out.stopped_by = "max_iterations";
   residual.set_order(order);  // a run that ended in its first-order start leaves the case's order
   out.fallback_steps = lu_sgs ? lu_fallback_steps : rk.fallback_steps();
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = base::seconds_since(t0);
   return out;
 }
 

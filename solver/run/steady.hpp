@@ -16,7 +16,7 @@
 
 #include "flow/loads.hpp"
 #include "flow/residual.hpp"
-#include "io/case_file.hpp"
+#include "base/case_options.hpp"
 #include "trim_driver.hpp"
 
 namespace ft::run {
@@ -48,13 +48,13 @@ struct SteadyResult {
   double seconds = 0;
 };
 
-flow::FlowConfig flow_config_from_case(const io::Case& c);
+flow::FlowConfig flow_config_from_case(const CaseOptions& c);
 
 // Solves in place: q holds the start (e.g. the previous angle's solution) and the result.
 // With a trim driver (dynamics.mode "trim") the free stream's angle follows its updates, the Cm
 // band does not stop the run, and the residual target stops it only once the driver's search
 // has converged; the residual's orders are still counted from the first iteration's.
-SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const io::Case& c,
+SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q, const CaseOptions& c,
                           const std::function<void(const HistoryRow&)>& progress = {}, TrimDriver* trim = nullptr);
 
 }  // namespace ft::run

@@ -24,7 +24,7 @@
 #include <optional>
 #include <vector>
 
-#include "io/case_file.hpp"
+#include "base/case_options.hpp"
 
 namespace ft::run {
 
@@ -39,7 +39,7 @@ struct TrimSettings {
 
 // The case's trim.* keys, the first slope the case's trim.slope_per_rad or else `estimate_slope`
 // (the modified-Newtonian one; a caller checks it is < 0).
-inline TrimSettings trim_settings(const io::Case& c, double estimate_slope) {
+inline TrimSettings trim_settings(const CaseOptions& c, double estimate_slope) {
   TrimSettings t;
   t.slope_per_rad = c.trim.slope_per_rad.value_or(estimate_slope);
   t.orders_per_update = c.trim.orders_per_update;
@@ -50,8 +50,8 @@ inline TrimSettings trim_settings(const io::Case& c, double estimate_slope) {
 }
 
 // The first angle: the estimate's trim (trim.start "estimate", when it has one) or flow.alpha_deg.
-inline double trim_start_deg(const io::Case& c, std::optional<double> estimate_trim_deg) {
-  return c.trim.start == "estimate" && estimate_trim_deg ? *estimate_trim_deg : c.flow.alpha_deg;
+inline double trim_start_deg(const CaseOptions& c, std::optional<double> estimate_trim_deg) {
+  return c.trim.start == TrimStart::Estimate && estimate_trim_deg ? *estimate_trim_deg : c.flow.alpha_deg;
 }
 
 struct TrimUpdate {

@@ -13,8 +13,9 @@
 //   and volumes (motion/ale_geometry.hpp), and the flow stage is taken on that geometry;
 // - dual_time: BDF2 with steps of dynamics.time_step, far larger than the explicit scheme's
 //   (whose step the smallest cell sets), each solved by pseudo-time iterations on the mesh moved
-//   once to the step's end; see the loop in unsteady.cpp.
-// After each step every cell is checked: an inverted one stops the run naming the cell, its
+//   once to the step's end.
+// Each is a step scheme (run/step_schemes.hpp) on the run's shared state (run/unsteady_run.hpp);
+// after each step every cell is checked: an inverted one stops the run naming the cell, its
 // position and the angle.
 #include <cmath>
 #include <csignal>
@@ -25,7 +26,7 @@
 
 #include "dynamics/pitch_derivatives.hpp"
 #include "flow/residual.hpp"
-#include "io/case_file.hpp"
+#include "base/case_options.hpp"
 #include "io/checkpoint.hpp"
 #include "motion/spring_analogy.hpp"
 #include "time/dual_time.hpp"
@@ -34,10 +35,10 @@ namespace ft::run {
 
 // The spring analogy and the dual-time stepper's options of case c's dynamics keys (the run and
 // the bench build theirs here).
-motion::SpringAnalogy spring_analogy(const mesh::TetMesh& m, const io::Case& c);
-timestep::DualTimeOptions dual_time_options(const io::Case& c);
+motion::SpringAnalogy spring_analogy(const mesh::TetMesh& m, const CaseOptions& c);
+timestep::DualTimeOptions dual_time_options(const CaseOptions& c);
 // What the pitch derivatives of a run of case c need of it (dynamics/pitch_derivatives.hpp).
-dynamics::PitchRun pitch_run_from_case(const io::Case& c);
+dynamics::PitchRun pitch_run_from_case(const CaseOptions& c);
 
 struct UnsteadyRow {
   long step;
@@ -76,8 +77,9 @@ struct UnsteadyResult {
 // then returns, stopped_by "interrupted"). With resume the run continues from `path` as if it had
 // never stopped: the same history, bit for bit.
 struct Checkpointing {
-  std::string path;  // empty: none
-  long every = 0;    // 0: only at the end and on a stop
+  std::string path;       // empty: none
+  std::string case_echo;  // the resolved case (io::Case::resolved, as JSON text): the first section
+  long every = 0;         // 0: only at the end and on a stop
   bool resume = false;
   const volatile std::sig_atomic_t* stop = nullptr;
   std::function<void(io::CheckpointWriter&)> save_extra;  // the caller's own state
@@ -95,7 +97,8 @@ nlohmann::ordered_json checkpoint_case(const std::string& path);
 
 // q holds the start (the steady solution at alpha_0) and the result; m is the mesh residual was
 // built on (it moves).
-UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q, const io::Case& c,
-                            const std::function<void(const UnsteadyRow&)>& row, const Checkpointing& checkpoints = {});
+UnsteadyResult run_unsteady(flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
+                            const CaseOptions& c, const std::function<void(const UnsteadyRow&)>& row,
+                            const Checkpointing& checkpoints = {});
 
 }  // namespace ft::run

@@ -1,15 +1,10 @@
 #include "dual_time.hpp"
+#include "base/seconds_since.hpp"
 
 #include <chrono>
 #include <cmath>
 
 namespace ft::timestep {
-
-InnerSolver inner_solver_from_name(const std::string& name) {
-  if (name == "lu_sgs") return InnerSolver::LuSgs;
-  if (name == "rk4") return InnerSolver::RungeKutta;
-  throw std::invalid_argument("unknown pseudo-time solver '" + name + "'");
-}
 
 DualTime::DualTime(flow::Residual& residual, motion::AleGeometry& ale, DualTimeOptions options)
     : residual_(residual),
@@ -36,7 +31,7 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
   ale_.begin_step();
   ale_.to_level(x_next, options_.dt, true);
   residual_.set_wall_motion(&ale_.node_velocity());
-  geometry_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  geometry_seconds_ += base::seconds_since(t0);
   const bool bdf2 = ale_.bdf2_step();
   term_.a0 = bdf2 ? 1.5 : 1.0;
   const auto& vn = ale_.volume_start();

@@ -25,7 +25,6 @@
 namespace ft::timestep {
 
 enum class InnerSolver { LuSgs, RungeKutta };
-InnerSolver inner_solver_from_name(const std::string& name);  // "lu_sgs" | "rk4"
 
 struct DualTimeOptions {
   double dt = 0.05;    // physical step
