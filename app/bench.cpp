@@ -199,7 +199,7 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
     }
     out["bytes_per_cell_residual_" + std::string(op.name)] = bytes;
     if (std::isfinite(flops)) out["flops_per_cell_residual_" + std::string(op.name)] = flops;
-    if (op.config.scheme == flow::FluxScheme::VanLeer)
+    if (op.config.scheme != flow::FluxScheme::StegerWarming)
       out["van_leer_sides_" + std::string(op.name)] = {
           {"subsonic", count.subsonic_sides}, {"supersonic", count.supersonic_sides}, {"zero", count.zero_sides}};
     if (max_threads >= 2)

@@ -49,12 +49,14 @@ TEST(Flux, SplitFluxesSumToTheFullAleFlux) {
                 "van Leer");
     expect_near(sum(steger_warming_plus(kGas, s.q, s.n, s.a_t), steger_warming_minus(kGas, s.q, s.n, s.a_t)), full,
                 1e-13, "Steger-Warming");
+    expect_near(sum(van_leer_haenel_plus(kGas, s.q, s.n, s.a_t), van_leer_haenel_minus(kGas, s.q, s.n, s.a_t)), full,
+                1e-13, "van Leer-Haenel");
   }
 }
 
 TEST(Flux, InterfaceFluxIsConsistentForEqualStates) {
   for (const auto& s : samples(200))
-    for (auto scheme : {FluxScheme::VanLeer, FluxScheme::StegerWarming})
+    for (auto scheme : {FluxScheme::VanLeer, FluxScheme::VanLeerHaenel, FluxScheme::StegerWarming})
       expect_near(split_flux(scheme, kGas, s.q, s.q, s.n, s.a_t), ale_flux(kGas, s.q, s.n, s.a_t), 1e-13,
                   "consistency");
 }
@@ -70,6 +72,32 @@ TEST(Flux, SupersonicRelativeFlowIsFullyUpwind) {
   // A face moving faster than the flow turns the upwind direction round.
   const double a_t = 2.0 + 1.0;  // relative Mach -1 / c < -1
   expect_near(van_leer_plus(kGas, q, n, a_t), {0, 0, 0, 0, 0}, 1e-15, "moving face, F+ = 0");
+}
+
+// Haenel's energy flux is f+- H, so two sides of one total enthalpy H pass H times the mass
+// flux: a uniform H is kept at every face, subsonic or not, at any pressure and velocity jump.
+// van Leer's own energy flux does not (the negative control), and the mass and momentum fluxes
+// of the two are the same.
+TEST(Flux, HaenelEnergyFluxCarriesTheTotalEnthalpyOfTheMassFlux) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), pos(0.2, 2.0);
+  double van_leer_worst = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const double h = 3.0 * pos(rng);  // the common total enthalpy
+    auto side = [&] {                 // a state of total enthalpy h: |u|^2 / 2 < h, p from the rest
+      const Vec3 vel = std::sqrt(2.0 * h) * 0.9 * Vec3(u(rng), u(rng), u(rng)) / std::sqrt(3.0);
+      const double rho = pos(rng), p = (h - 0.5 * vel.squaredNorm()) * rho * (kGas.gamma - 1.0) / kGas.gamma;
+      return kGas.conserved({rho, vel, p});
+    };
+    const State ql = side(), qr = side();
+    const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const State f = split_flux(FluxScheme::VanLeerHaenel, kGas, ql, qr, n, 0.0);
+    EXPECT_NEAR(f[4], h * f[0], 1e-13 * h * (std::abs(f[0]) + 1.0)) << "sample " << i;
+    const State v = split_flux(FluxScheme::VanLeer, kGas, ql, qr, n, 0.0);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(f[k], v[k], 1e-14 * (1.0 + std::abs(v[k]))) << "component " << k;
+    van_leer_worst = std::max(van_leer_worst, std::abs(v[4] - h * v[0]) / (h * (std::abs(v[0]) + 1.0)));
+  }
+  EXPECT_GT(van_leer_worst, 1e-3) << "van Leer's energy flux should not carry H exactly";
 }
 
 TEST(Flux, WallFluxCarriesPressureOnly) {

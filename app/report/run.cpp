@@ -23,9 +23,10 @@ std::string solver_name(const std::string& s) {
 }
 
 std::string flux_name(const std::string& f) {
-  return f == "van_leer"         ? "Van Leer flux-vector splitting"
-         : f == "steger_warming" ? "Steger-Warming flux-vector splitting"
-                                 : f;
+  return f == "van_leer"          ? "Van Leer flux-vector splitting"
+         : f == "van_leer_haenel" ? "Van Leer flux-vector splitting with Haenel's energy flux"
+         : f == "steger_warming"  ? "Steger-Warming flux-vector splitting"
+                                  : f;
 }
 
 // "Took 3 min 53 s: mesh 6.3 s, steady start 1 min 28 s, motion ..." from the summary's times.

@@ -45,10 +45,10 @@ template <>
 struct OptionWords<ReferenceVelocity> {
   static constexpr std::array<std::string_view, 2> words{"freestream", "sound"};
 };
-enum class Flux { VanLeer, StegerWarming };
+enum class Flux { VanLeer, VanLeerHaenel, StegerWarming };
 template <>
 struct OptionWords<Flux> {
-  static constexpr std::array<std::string_view, 2> words{"van_leer", "steger_warming"};
+  static constexpr std::array<std::string_view, 3> words{"van_leer", "van_leer_haenel", "steger_warming"};
 };
 enum class LimiterKind { Minmod, Venkatakrishnan, None };
 template <>

@@ -19,6 +19,12 @@ State van_leer_plus(const Gas& gas, const State& q, const Vec3& n, double a_t) {
 State van_leer_minus(const Gas& gas, const State& q, const Vec3& n, double a_t) {
   return kernel::van_leer(GasConstants(gas), to_primitive(gas, q), n, a_t, -1.0);
 }
+State van_leer_haenel_plus(const Gas& gas, const State& q, const Vec3& n, double a_t) {
+  return kernel::van_leer<true>(GasConstants(gas), to_primitive(gas, q), n, a_t, +1.0);
+}
+State van_leer_haenel_minus(const Gas& gas, const State& q, const Vec3& n, double a_t) {
+  return kernel::van_leer<true>(GasConstants(gas), to_primitive(gas, q), n, a_t, -1.0);
+}
 State steger_warming_plus(const Gas& gas, const State& q, const Vec3& n, double a_t) {
   return kernel::steger_warming(GasConstants(gas), to_primitive(gas, q), n, a_t, +1.0);
 }

@@ -24,13 +24,21 @@ State ale_flux_jacobian_times(const Gas& gas, const State& q, const Vec3& n, dou
 State van_leer_plus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 State van_leer_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 
+// van Leer with Haenel's energy flux (Haenel, Schwane & Seider, AIAA 87-1105): f+- H + a_t p+-,
+// H = (rho E + p) / rho the side's total enthalpy; mass and momentum as van Leer's. Where both
+// sides carry the same H the energy flux is that H times the mass flux, so a uniform H is a
+// discrete steady state (van Leer's own energy flux lets H drift at stagnation points and
+// across a shock's numerical structure).
+State van_leer_haenel_plus(const Gas& gas, const State& q, const Vec3& n, double a_t);
+State van_leer_haenel_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
+
 // Steger & Warming (1981): F+- = R Lambda+- R^-1 Q with the eigenvalues of the ALE Jacobian,
 // Ubar, Ubar + c, Ubar - c (the eigenvectors are those of the fixed-face Jacobian), in the
 // closed form of their eq. (5.13).
 State steger_warming_plus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 State steger_warming_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 
-enum class FluxScheme { VanLeer, StegerWarming };
+enum class FluxScheme { VanLeer, VanLeerHaenel, StegerWarming };
 
 // The interface flux of eq. (7): F+(Q_L) + F-(Q_R), Q_L on the side n points away from.
 State split_flux(FluxScheme scheme, const Gas& gas, const State& ql, const State& qr, const Vec3& n, double a_t);
@@ -58,6 +66,8 @@ inline NormalMach normal_mach(const GasConstants& g, const PrimitiveArray& w, co
   return {c, ub, ub / c};
 }
 
+// kHaenel: the energy flux f+- H + a_t p+- in place of van Leer's.
+template <bool kHaenel = false>
 inline State van_leer(const GasConstants& g, const PrimitiveArray& w, const Vec3& n, double a_t, double sgn) {
   const double rho = w[0], p = w[4];
   const auto [c, ub, m] = normal_mach(g, w, n, a_t);
@@ -66,9 +76,14 @@ inline State van_leer(const GasConstants& g, const PrimitiveArray& w, const Vec3
   const double m1 = m + sgn;
   const double fm = 0.25 * sgn * rho * c * m1 * m1;
   const double ps = 0.25 * p * m1 * m1 * (2.0 - sgn * m);
-  const double h = g.gm1 * ub + sgn * 2.0 * c;
   const double u2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
-  const double energy = fm * (h * h * g.inv_2_g2m1 + 0.5 * (u2 - ub * ub)) + a_t * ps;
+  double energy;
+  if constexpr (kHaenel) {
+    energy = fm * (c * c * g.inv_gm1 + 0.5 * u2) + a_t * ps;  // H = c^2 / (gamma - 1) + |u|^2 / 2
+  } else {
+    const double h = g.gm1 * ub + sgn * 2.0 * c;
+    energy = fm * (h * h * g.inv_2_g2m1 + 0.5 * (u2 - ub * ub)) + a_t * ps;
+  }
   return {fm, fm * w[1] + ps * n.x(), fm * w[2] + ps * n.y(), fm * w[3] + ps * n.z(), energy};
 }
 
@@ -108,9 +123,18 @@ inline State ale_flux_jacobian_times(const GasConstants& g, const State& q, doub
 
 inline State split_flux(FluxScheme scheme, const GasConstants& g, const PrimitiveArray& wl, const PrimitiveArray& wr,
                         const Vec3& n, double a_t) {
-  const bool vl = scheme == FluxScheme::VanLeer;
-  const State fp = vl ? van_leer(g, wl, n, a_t, +1.0) : steger_warming(g, wl, n, a_t, +1.0);
-  const State fm = vl ? van_leer(g, wr, n, a_t, -1.0) : steger_warming(g, wr, n, a_t, -1.0);
+  State fp, fm;
+  switch (scheme) {
+    case FluxScheme::VanLeer:
+      fp = van_leer(g, wl, n, a_t, +1.0), fm = van_leer(g, wr, n, a_t, -1.0);
+      break;
+    case FluxScheme::VanLeerHaenel:
+      fp = van_leer<true>(g, wl, n, a_t, +1.0), fm = van_leer<true>(g, wr, n, a_t, -1.0);
+      break;
+    case FluxScheme::StegerWarming:
+      fp = steger_warming(g, wl, n, a_t, +1.0), fm = steger_warming(g, wr, n, a_t, -1.0);
+      break;
+  }
   return {fp[0] + fm[0], fp[1] + fm[1], fp[2] + fm[2], fp[3] + fm[3], fp[4] + fm[4]};
 }
 
@@ -120,7 +144,7 @@ inline State split_flux(FluxScheme scheme, const GasConstants& g, const Primitiv
 // split flux, or the whole ALE flux where the side is supersonic towards the face, or nothing
 // where it is supersonic away from it; Steger-Warming has no branch.
 inline constexpr int kAleFluxFlops = 29;
-inline constexpr int kVanLeerCommonFlops = 10, kVanLeerSubsonicFlops = 36;
+inline constexpr int kVanLeerCommonFlops = 10, kVanLeerSubsonicFlops = 36, kVanLeerHaenelSubsonicFlops = 30;
 inline constexpr int kStegerWarmingFlops = 91;
 inline constexpr int kSplitFluxSumFlops = 5;  // F+ + F-
 

@@ -535,7 +535,9 @@ Residual::OperationCount Residual::operation_count(const std::vector<State>& q) 
   OperationCount out;
   const mesh::TetMesh& m = mesh_;
   const double nc = m.n_cells(), nf = m.n_faces(), ni = m.n_interior_faces, nb = nf - ni;
-  const bool second = config_.order == 2, van_leer = config_.scheme == FluxScheme::VanLeer;
+  const bool second = config_.order == 2, van_leer = config_.scheme != FluxScheme::StegerWarming;
+  const int subsonic_flops =
+      config_.scheme == FluxScheme::VanLeerHaenel ? kernel::kVanLeerHaenelSubsonicFlops : kernel::kVanLeerSubsonicFlops;
   const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
   if (second) prepare(q);
   // The flux sides: van Leer's branch at each side's face state (as the face loop computes it).
@@ -560,7 +562,7 @@ Residual::OperationCount Residual::operation_count(const std::vector<State>& q) 
        : b == kernel::VanLeerBranch::Supersonic ? out.supersonic_sides
                                                 : out.zero_sides)++;
       flux_sides +=
-          van_leer ? kernel::kVanLeerCommonFlops + (b == kernel::VanLeerBranch::Subsonic ? kernel::kVanLeerSubsonicFlops
+          van_leer ? kernel::kVanLeerCommonFlops + (b == kernel::VanLeerBranch::Subsonic     ? subsonic_flops
                                                     : b == kernel::VanLeerBranch::Supersonic ? kernel::kAleFluxFlops
                                                                                              : 0)
                    : kernel::kStegerWarmingFlops;

@@ -18,7 +18,9 @@ namespace ft::run {
 flow::FlowConfig flow_config_from_case(const CaseOptions& c) {
   flow::FlowConfig cfg;
   cfg.gas = flow::Gas{c.flow.gamma};
-  cfg.scheme = c.flow.flux == Flux::VanLeer ? flow::FluxScheme::VanLeer : flow::FluxScheme::StegerWarming;
+  cfg.scheme = c.flow.flux == Flux::VanLeer         ? flow::FluxScheme::VanLeer
+               : c.flow.flux == Flux::VanLeerHaenel ? flow::FluxScheme::VanLeerHaenel
+                                                    : flow::FluxScheme::StegerWarming;
   cfg.free_stream = {c.flow.mach, c.flow.alpha_deg, c.flow.reference_velocity, cfg.gas};
   cfg.order = c.flow.order;
   cfg.limiter = c.flow.limiter == LimiterKind::Minmod            ? flow::Limiter::Minmod
