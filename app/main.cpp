@@ -253,6 +253,9 @@ int main(int argc, char** argv) {
   verify->add_option("--studies", verify_opt.studies,
                      "mesh-families: the mesh-study folders to compare (two or more); adaptation: the uniform mesh "
                      "study's and the adapted mesh's");
+  verify->add_option("--flux", verify_opt.flux, "consistency, uniqueness: this flux in place of note case 3's")
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(ft::OptionWords<ft::Flux>::words),
+                                                     std::end(ft::OptionWords<ft::Flux>::words))));
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
   std::string study_path, study_out;

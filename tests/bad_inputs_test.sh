@@ -183,6 +183,8 @@ cat >"$work/field.json" <<JSON
 { "mesh": { "level": "coarse", "size_field": "field.bin" }, "flow": { "reference_velocity": "freestream" } }
 JSON
 bad "size field: not a size-field file" 2 'key "mesh.size_field": .*field.bin' "$exe" mesh "$work/field.json" --out "$work/f"
+bad "verify: --flux for a check that does not take it" 1 "--flux applies to the consistency and uniqueness checks, not to 'sphere'" \
+  "$exe" verify sphere --flux steger_warming
 
 echo "$passes passed, $fails failed"
 table="# What each bad input gets

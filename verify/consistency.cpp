@@ -107,7 +107,7 @@ nlohmann::ordered_json consistency(const Options& opt) {
   // The note's case 3 as the case file has it (one place for its settings), on this level, with
   // the motion named and no output.
   const std::string case_path = validation_case("note_case3.json");
-  const nlohmann::json note_case3 = validation_case_json("note_case3.json");
+  const nlohmann::json note_case3 = note_case3_json(opt);
   auto make_case = [&](const std::string& motion) {
     nlohmann::json j = note_case3;
     j.merge_patch(
@@ -118,10 +118,12 @@ nlohmann::ordered_json consistency(const Options& opt) {
   };
   const io::Case c = make_case("springs");
   const mesh::TetMesh m0 = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
-  std::cout << "consistency: " << level << " capsule mesh (" << m0.n_cells() << " cells), note case 3 from 15 deg, "
+  std::cout << "consistency: " << level << " capsule mesh (" << m0.n_cells()
+            << " cells), note case 3 from 15 deg (flux " << c.flow.flux << "), "
             << "settling band 0.1 deg over 20 D/U\n";
   std::vector<flow::State> q_start;
-  nlohmann::ordered_json out{{"name", "consistency"}, {"level", level}, {"cells", m0.n_cells()}};
+  nlohmann::ordered_json out{
+      {"name", "consistency"}, {"level", level}, {"cells", m0.n_cells()}, {"flux", std::string(word(c.flow.flux))}};
   double trim[2] = {NAN, NAN}, springs_final_alpha = NAN;
   nlohmann::ordered_json reconverged;
   bool met_all = true;

@@ -33,7 +33,7 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
   const double alpha = 24.0, offset = 2.0, tol_cm = 1e-8;
   const std::string case_path = validation_case("note_case3.json");
-  const nlohmann::json note_case3 = validation_case_json("note_case3.json");
+  const nlohmann::json note_case3 = note_case3_json(opt);
   // The note case 3's keys at angle a; from_free_stream: with its first-order start.
   auto make_case = [&](double a, bool from_free_stream) {
     nlohmann::json j = note_case3;
@@ -52,8 +52,9 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   };
   const io::Case c = make_case(alpha, true);
   const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
-  std::cout << "uniqueness: " << level << " capsule mesh (" << m.n_cells() << " cells), note case 3's flow at " << alpha
-            << " deg from four starts, the limiter live, " << c.steady.max_iterations << " iterations at most each\n";
+  std::cout << "uniqueness: " << level << " capsule mesh (" << m.n_cells() << " cells), note case 3's flow (flux "
+            << c.flow.flux << ") at " << alpha << " deg from four starts, the limiter live, " << c.steady.max_iterations
+            << " iterations at most each\n";
   struct Start {
     std::string name;
     std::vector<flow::State> q;
@@ -108,8 +109,9 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
     std::cout << "  " << name.str() << ", step " << u.steps << "\n" << std::flush;
     starts.push_back({name.str(), q, false});
   }
-  nlohmann::ordered_json out{
-      {"name", "uniqueness"}, {"level", level}, {"cells", m.n_cells()}, {"alpha_deg", alpha}, {"tolerance_cm", tol_cm}};
+  nlohmann::ordered_json out{{"name", "uniqueness"}, {"level", level},
+                             {"cells", m.n_cells()}, {"flux", std::string(word(c.flow.flux))},
+                             {"alpha_deg", alpha},   {"tolerance_cm", tol_cm}};
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   std::vector<double> cms;
   std::vector<std::vector<flow::State>> finals;

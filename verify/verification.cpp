@@ -35,6 +35,12 @@ nlohmann::json validation_case_json(const std::string& name) {
   }
 }
 
+nlohmann::json note_case3_json(const Options& opt) {
+  nlohmann::json j = validation_case_json("note_case3.json");
+  if (!opt.flux.empty()) j["flow"]["flux"] = opt.flux;
+  return j;
+}
+
 PressureDifference largest_pressure_difference(const flow::Gas& gas, const std::vector<flow::State>& a,
                                                const std::vector<flow::State>& b) {
   double scale = 0, largest = 0;
@@ -79,6 +85,8 @@ std::vector<std::string> names() {
 }
 
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
+  if (!opt.flux.empty() && name != "consistency" && name != "uniqueness")
+    throw std::invalid_argument("--flux applies to the consistency and uniqueness checks, not to '" + name + "'");
   if (name == "freestream-fixed") return freestream_fixed(opt);
   if (name == "mms") return mms(opt);
   if (name == "cone15") return cone(opt, 15.0);

@@ -17,6 +17,7 @@ struct Options {
   long steps = 0;     // time steps / iterations (0 = the verification's default)
   std::string out_dir = "reports/verify";
   std::vector<std::string> studies;  // mesh-families: the mesh-study folders to compare; adaptation: uniform, adapted
+  std::string flux;                  // consistency, uniqueness: flow.flux in place of note case 3's ("" = the case's)
 };
 
 std::vector<std::string> names();
@@ -28,6 +29,8 @@ std::string validation_case(const std::string& name);
 std::string criterion_number(double v);
 // Its JSON, for a verification to patch (throws io::CaseError if it cannot be read or parsed).
 nlohmann::json validation_case_json(const std::string& name);
+// Note case 3's JSON with the options' flux where one is given (the checks that run its keys).
+nlohmann::json note_case3_json(const Options& opt);
 // Throws std::invalid_argument for an unknown name.
 nlohmann::ordered_json run(const std::string& name, const Options& opt);
 
