@@ -26,9 +26,9 @@ State van_leer_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 
 // van Leer with Haenel's energy flux (Haenel, Schwane & Seider, AIAA 87-1105): f+- H + a_t p+-,
 // H = (rho E + p) / rho the side's total enthalpy; mass and momentum as van Leer's. Where both
-// sides carry the same H the energy flux is that H times the mass flux, so a uniform H is a
-// discrete steady state (van Leer's own energy flux lets H drift at stagnation points and
-// across a shock's numerical structure).
+// face states carry the same H the energy flux is that H times the mass flux (van Leer's own is
+// not), so at first order a uniform H stays uniform; second-order face states, reconstructed
+// in rho, u and p, need not share it.
 State van_leer_haenel_plus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 State van_leer_haenel_minus(const Gas& gas, const State& q, const Vec3& n, double a_t);
 
