@@ -254,8 +254,7 @@ int main(int argc, char** argv) {
                      "mesh-families: the mesh-study folders to compare (two or more); adaptation: the uniform mesh "
                      "study's and the adapted mesh's");
   verify->add_option("--flux", verify_opt.flux, "consistency, uniqueness: this flux in place of note case 3's")
-      ->check(CLI::IsMember(std::vector<std::string>(std::begin(ft::OptionWords<ft::Flux>::words),
-                                                     std::end(ft::OptionWords<ft::Flux>::words))));
+      ->check(CLI::IsMember(ft::io::find_schema_key("flow.flux")->choices));
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");
 
   std::string study_path, study_out;
