@@ -101,6 +101,12 @@ TEST(FittedTrim, MetOnceTheSwingIsPredictedSmallAndItsTrimIsTheMotions) {
   EXPECT_LE(worst, 0.01);
   EXPECT_LE(a.swing_deg(), 0.01);
   EXPECT_FALSE(b.restore({3.0, 1.0}));
+  // A corrupt count is refused before it is converted (1e270 and NaN have no size_t; 1.5 is not
+  // a count); a count of zero with the trims alone is one.
+  EXPECT_FALSE(b.restore({1e270, 1.0, 2.0}));
+  EXPECT_FALSE(b.restore({NAN, 1.0, 2.0}));
+  EXPECT_FALSE(b.restore({0.5, 1.0, 2.0}));
+  EXPECT_TRUE(b.restore({0.0, 1.0, 2.0}));
 }
 
 // A model flow: the static Cm is linear in alpha with slope s about 23.5 deg; the flow's Cm

@@ -181,7 +181,11 @@ class FittedTrim {
   }
   // false: not a FittedTrim's samples.
   bool restore(const std::vector<double>& v) {
-    if (v.empty() || !(v[0] >= 0) || (v.size() - 1) % 2 != 0 || 2 * size_t(v[0]) > v.size() - 1) return false;
+    // The count is compared as a double before it is converted: a corrupt one (1e270, NaN) has
+    // no size_t.
+    if (v.empty() || (v.size() - 1) % 2 != 0 || !(v[0] >= 0) || !(2 * v[0] <= double(v.size() - 1)) ||
+        v[0] != std::floor(v[0]))
+      return false;
     alpha_.clear(), trims_.clear();
     const size_t n = size_t(v[0]);
     for (size_t i = 0; i < n; ++i) alpha_.emplace_back(v[1 + 2 * i], v[2 + 2 * i]);
