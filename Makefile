@@ -34,7 +34,8 @@ PROFILE    := $(if $(filter-out 0 no,$(QUICK)),quick,full)
 
 # Debian 12 packages the project needs (docs/platform.md).
 DEPS = cmake g++ make pkg-config python3 time libvtk9-dev libosmesa6-dev libcgal-dev libeigen3-dev \
-       nlohmann-json3-dev libnanoflann-dev libcli11-dev libgmsh-dev libgtest-dev ffmpeg chromium clang-format
+       nlohmann-json3-dev libnanoflann-dev libcli11-dev libgmsh-dev libgtest-dev ffmpeg chromium clang-format \
+       libmetis-dev libopenmpi-dev openmpi-bin
 # make fuzz only: clang with its sanitizer and OpenMP runtimes.
 FUZZ_DEPS = clang libclang-rt-14-dev libomp-dev
 

@@ -20,6 +20,7 @@
 #include "adapt.hpp"
 #include "estimate.hpp"
 #include "bench.hpp"
+#include "partition.hpp"
 #include "mesh_step.hpp"
 #include "output_folder.hpp"
 #include "resume_check.hpp"
@@ -353,6 +354,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   bench->add_flag("--json", bench_json, "End stdout with one line of JSON: the figures");
 
+  std::string partition_level = "fine", partition_markdown;
+  std::vector<int> partition_parts{2, 8, 64, 512};
+  std::string partition_case = "cases/note_case3.json";
+  bool partition_json = false;
+  auto* partition = app.add_subcommand(
+      "partition",
+      "Partition a capsule mesh with METIS: ghost cells, neighbours and a model of distributed efficiency");
+  partition->add_option("--level", partition_level, "Capsule mesh level")
+      ->check(CLI::IsMember({"coarse", "medium", "fine"}));
+  partition->add_option("--parts", partition_parts, "Part counts (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1 << 20));
+  partition->add_option("--case", partition_case, "Case whose flow keys set the time per cell")
+      ->check(CLI::ExistingFile);
+  partition->add_option("--markdown", partition_markdown, "Write the statistics and the model to this file");
+  partition->add_flag("--json", partition_json, "End stdout with one line of JSON: the figures");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*mesh) return cmd_mesh(mesh_args);
@@ -387,6 +405,11 @@ int main(int argc, char** argv) {
     if (*estimate) {
       const auto result = ft::app::run_estimate(ft::io::load_case(estimate_case));
       if (estimate_json) std::cout << result.dump() << "\n";
+      return 0;
+    }
+    if (*partition) {
+      const auto result = ft::app::run_partition(partition_level, partition_parts, partition_case, partition_markdown);
+      if (partition_json) std::cout << result.dump() << "\n";
       return 0;
     }
     if (*bench) {

@@ -46,3 +46,19 @@ add_library(ft_mesh_files
 target_include_directories(ft_mesh_files PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(ft_mesh_files PUBLIC ft_core PRIVATE ${VTK_IO_LIBRARIES} ${GMSH_LIBRARY})
 vtk_module_autoinit(TARGETS ft_mesh_files MODULES ${VTK_IO_LIBRARIES})
+
+# Domain decomposition: METIS's partition of the cells and each part's piece with its ghost
+# cells (no MPI: the pieces can be built and checked in one process).
+add_library(ft_parallel
+  parallel/partition.cpp
+  parallel/sub_mesh.cpp
+  parallel/partition_stats.cpp
+)
+target_include_directories(ft_parallel PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(ft_parallel PUBLIC ft_core PRIVATE ${METIS_LIBRARY})
+
+# The halo exchange and the reductions across MPI ranks (FREETRIM_MPI).
+if(FREETRIM_MPI)
+  add_library(ft_mpi parallel/halo.cpp)
+  target_link_libraries(ft_mpi PUBLIC ft_parallel MPI::MPI_CXX)
+endif()

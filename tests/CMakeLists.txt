@@ -24,11 +24,12 @@ add_executable(unit_tests
   test_steady.cpp
   test_checkpoint.cpp
   test_inputs.cpp
+  test_partition.cpp
   ${CMAKE_SOURCE_DIR}/app/resume_check.cpp
   ${CMAKE_SOURCE_DIR}/app/mesh_study.cpp
   ${CMAKE_SOURCE_DIR}/app/variant_study.cpp
 )
-target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_core GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE ft_verify ft_mesh_files ft_geometry ft_parallel ft_core GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 target_include_directories(unit_tests PRIVATE ${GMSH_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(unit_tests PRIVATE ${GMSH_LIBRARY} ${VTK_IO_LIBRARIES})
@@ -94,4 +95,23 @@ if(FREETRIM_RENDERING)
   # catch a broken picture. Skipped (exit 77) where Chromium is not installed.
   add_test(NAME report_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:freetrim> ${CMAKE_SOURCE_DIR})
   set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${FREETRIM_TEST_ENV}" COST 100)
+endif()
+
+# The distributed run on two MPI ranks against the serial run (FREETRIM_MPI): residuals,
+# four-stage steps and a steady solution's loads. --oversubscribe: two ranks on any machine;
+# --allow-run-as-root: CI runs as root.
+if(FREETRIM_MPI)
+  add_executable(mpi_tests mpi/test_distributed.cpp)
+  target_link_libraries(mpi_tests PRIVATE ft_mpi ft_core GTest::gtest)
+  target_compile_definitions(mpi_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
+  add_test(NAME mpi_2_ranks COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+                                    $<TARGET_FILE:mpi_tests>)
+  set_tests_properties(mpi_2_ranks PROPERTIES PROCESSORS 2 ENVIRONMENT "${FREETRIM_TEST_ENV}")
+endif()
+# Strong scaling 1 -> N ranks of the steady iteration on a capsule mesh (a benchmark, not a test):
+# mpiexec -n 2 build/bin/scaling_bench medium 20.
+if(FREETRIM_MPI)
+  add_executable(scaling_bench mpi/scaling_bench.cpp)
+  target_link_libraries(scaling_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
+  target_compile_definitions(scaling_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 endif()

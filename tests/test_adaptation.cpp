@@ -80,7 +80,7 @@ TEST(Adaptation, TheRecoveredHessianIsTheCurvatureOfAQuadraticAndZeroForALinearF
 }
 
 TEST(Adaptation, SizesMeetTheTargetCountTheBoundsTheGradingAndTheCap) {
-  const mesh::TetMesh m = mesh::TetMesh::build(box(14, 0.25), "box", false);
+  const mesh::TetMesh m = mesh::TetMesh::build(box(14, 0.2), "box", false);
   // A smeared shock at x = 0.5 and the background's bound, coarser towards x = 1.
   std::vector<double> shock, made_with;
   for (const auto& c : m.cell_centroid) {

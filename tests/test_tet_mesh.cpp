@@ -16,7 +16,7 @@ namespace {
 RawMesh perturbed_box(int n = 6) {
   BoxMeshSpec s;
   s.nx = s.ny = s.nz = n;
-  s.perturbation = 0.3;
+  s.perturbation = 0.2;  // (0.3 tangles a 10^3 box: TetMesh::build refuses it)
   s.tag = [](const Vec3& c) { return c.x() < 1e-12 ? int32_t(kBody) : int32_t(kFarField); };
   return box_mesh(s);
 }
@@ -97,6 +97,19 @@ TEST(TetMesh, ReorientsNegativeCellsAndCountsThem) {
   const TetMesh m = TetMesh::build(raw, "box");
   EXPECT_EQ(m.reoriented_cells, Index((raw.tets.size() + 1) / 2));
   for (double v : m.volume) EXPECT_GT(v, 0.0);
+}
+
+// Nodes moved through a face of their cells: each cell still has positive volume once
+// reoriented, but two of them overlap across a face. Refused, naming both cells.
+TEST(TetMesh, ATangledMeshIsRefused) {
+  BoxMeshSpec s;
+  s.nx = s.ny = s.nz = 10;
+  s.perturbation = 0.3;
+  const std::string e = build_error(box_mesh(s));
+  EXPECT_NE(e.find("the mesh is tangled"), std::string::npos) << e;
+  EXPECT_NE(e.find("cells "), std::string::npos) << e;
+  s.perturbation = 0.2;
+  EXPECT_EQ(build_error(box_mesh(s)), "");
 }
 
 TEST(TetMesh, RenumberingImprovesLocality) {

@@ -13,6 +13,7 @@
 
 #include "gas.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/distribution.hpp"
 
 namespace ft::flow {
 
@@ -22,8 +23,9 @@ struct Loads {
 };
 
 // `face_pressure[b]` is the pressure on boundary face n_interior_faces + b.
-Loads body_loads(const mesh::TetMesh& m, const std::vector<double>& face_pressure, const FreeStream& fs,
-                 const Vec3& cg);
+// d: a distributed run's, whose owned cells' faces are summed over the ranks (null: one process).
+Loads body_loads(const mesh::TetMesh& m, const std::vector<double>& face_pressure, const FreeStream& fs, const Vec3& cg,
+                 const parallel::Distribution* d = nullptr);
 
 inline constexpr double kReferenceArea = M_PI / 4.0;  // pi D^2 / 4 with D = 1
 

@@ -83,10 +83,12 @@ void NodalAverage::follow_mesh(const std::vector<Vec3>& node_velocity) {
   for (size_t i = 0; i < wall_node_.size(); ++i) wall_velocity_[i] = node_velocity[wall_node_[i]];
 }
 
-void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node) const {
+void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node,
+                            mesh::Index nodes) const {
   const mesh::TetMesh& m = mesh_;
+  if (nodes < 0) nodes = m.n_nodes();
 #pragma omp parallel for schedule(static)
-  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+  for (mesh::Index n = 0; n < nodes; ++n) {
     PrimitiveArray s{0, 0, 0, 0, 0};
     for (mesh::Index k = m.node_cell_offset[n]; k < m.node_cell_offset[n + 1]; ++k) {
       const PrimitiveArray& w = cell[m.node_cells[k]];
@@ -98,6 +100,7 @@ void NodalAverage::evaluate(const std::vector<PrimitiveArray>& cell, std::vector
   // conserved values: no momentum rho (u - x_t) through it).
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < wall_node_.size(); ++i) {
+    if (wall_node_[i] >= nodes) continue;
     PrimitiveArray& w = node[wall_node_[i]];
     const Vec3& nw = wall_normal_[i];
     double un = w[1] * nw.x() + w[2] * nw.y() + w[3] * nw.z();

@@ -187,7 +187,9 @@ class NodalAverage {
   // exactly where the springs shear the cells (a rigid turn leaves them exact).
   void follow_mesh(const std::vector<Vec3>& node_velocity);
   // Nodal primitive values from the cells' ones.
-  void evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node) const;
+  // nodes >= 0: only nodes [0, nodes) (a distributed run's piece numbers the ones it needs first).
+  void evaluate(const std::vector<PrimitiveArray>& cell, std::vector<PrimitiveArray>& node,
+                mesh::Index nodes = -1) const;
 
  private:
   const mesh::TetMesh& mesh_;

@@ -3,6 +3,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace ft::flow {
 
@@ -33,6 +35,7 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
       neighbour_local_(size_t(mesh.n_faces()), -1),
       nodal_(mesh, config_.wall_velocity_projection ? wall_tag(config_) : -1, config_.nodal_weights,
              config_.nodal_weight_clipping, config_.conserved_reconstruction) {
+  set_computed_cells(mesh.n_cells(), mesh.n_cells(), mesh.n_nodes());
   cell_neighbour_.resize(size_t(mesh.n_cells()));
   face_sign_.resize(size_t(mesh.n_cells()));
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
@@ -91,6 +94,35 @@ void Residual::end_fallback_step() {
   for (mesh::Index c : fallback_now_) first_order_cell_[c] = next;
   if (!config_.hold_first_order) first_order_count_ -= long(fallback_now_.size());
   fallback_now_.clear();
+  if (distribution_) {  // each rank decides its owned cells; the ghosts follow their owners
+    first_order_cell_.resize(size_t(mesh_.n_cells()), kSecondOrder);
+    distribution_->exchange(first_order_cell_);
+    first_order_count_ = long(
+        std::count_if(first_order_cell_.begin(), first_order_cell_.end(), [](char k) { return k != kSecondOrder; }));
+  }
+}
+
+void Residual::set_computed_cells(mesh::Index owned, mesh::Index computed, mesh::Index nodes) {
+  if (!(0 < owned && owned <= computed && computed <= mesh_.n_cells() && 0 < nodes && nodes <= mesh_.n_nodes()))
+    throw std::invalid_argument("set_computed_cells: " + std::to_string(owned) + " owned and " +
+                                std::to_string(computed) + " computed of " + std::to_string(mesh_.n_cells()) +
+                                " cells, " + std::to_string(nodes) + " of " + std::to_string(mesh_.n_nodes()) +
+                                " nodes");
+  owned_cells_ = owned, computed_cells_ = computed, computed_nodes_ = nodes;
+  active_interior_faces_ =
+      mesh::Index(std::lower_bound(mesh_.face_owner.begin(), mesh_.face_owner.begin() + mesh_.n_interior_faces, owned) -
+                  mesh_.face_owner.begin());
+  active_boundary_faces_.clear();
+  for (mesh::Index f = mesh_.n_interior_faces; f < mesh_.n_faces(); ++f)
+    if (mesh_.face_owner[f] < owned) active_boundary_faces_.push_back(f);
+}
+
+long Residual::first_order_cells() const {
+  if (!distribution_) return first_order_count_;
+  double held = 0;
+  for (mesh::Index c = 0; c < mesh::Index(first_order_cell_.size()); ++c)
+    held += distribution_->owned(c) && first_order_cell_[size_t(c)] != kSecondOrder;
+  return long(distribution_->sum(held));
 }
 
 long Residual::release_held_cells() {
@@ -134,7 +166,7 @@ void Residual::prepare(const std::vector<State>& q) {
     }
     fade_[c] = fade;
   }
-  nodal_.evaluate(cell_w_, node_w_);
+  nodal_.evaluate(cell_w_, node_w_, computed_nodes_);
   for (size_t i = 0; i < exact_nodes_.size(); ++i) node_w_[exact_nodes_[i]] = exact_node_values_[i];
   if (body_turned_) {  // the velocities in the body's axes: u_body = R^T u (turned back on the faces)
     const Eigen::Matrix3d to_body = body_rotation_.transpose();
@@ -146,7 +178,7 @@ void Residual::prepare(const std::vector<State>& q) {
   const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
   if (!(cell_scope && !config_.smooth_limiter && freeze_state_ == Freeze::Off)) {  // increments() reads it
 #pragma omp parallel for schedule(static)
-    for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+    for (mesh::Index c = 0; c < computed_cells_; ++c) {
       const auto& t = mesh_.cell_nodes[c];
       const PrimitiveArray* const p[4] = {&node_w_[t[0]], &node_w_[t[1]], &node_w_[t[2]], &node_w_[t[3]]};
       node_mean_[c] = node_mean(p);
@@ -184,7 +216,7 @@ void Residual::limit_cells() {
 template <bool kVector, bool kVenkatakrishnan>
 void Residual::limit_cells_sharp() {
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+  for (mesh::Index c = 0; c < computed_cells_; ++c) {
     const PrimitiveArray& wc = cell_w_[c];
     PrimitiveArray lo = wc, hi = wc;
     double radius = 0.0;  // the velocity: the largest |u_j - u_c| of the neighbours
@@ -248,7 +280,7 @@ void Residual::store_cell_limited(mesh::Index c, const PrimitiveArray& phi,
 void Residual::limit_cells_smooth() {
   const bool vector = config_.vector_limiter;
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < mesh_.n_cells(); ++c) {
+  for (mesh::Index c = 0; c < computed_cells_; ++c) {
     const PrimitiveArray& wc = cell_w_[c];
     std::array<PrimitiveArray, 4> nb;
     for (int k = 0; k < 4; ++k) nb[k] = neighbour_w(c, k);
@@ -470,6 +502,10 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
   {
 #pragma omp for schedule(static)
     for (mesh::Index c = 0; c < nc; ++c) {
+      if (c >= owned_cells_) {  // a ghost of a distributed run: its owner's to compute
+        r[c] = State{};
+        continue;
+      }
       State sum{0, 0, 0, 0, 0};
       for (int j = 0; j < 4; ++j) {
         const mesh::Index f = m.cell_faces[c][j];
@@ -487,13 +523,18 @@ void Residual::evaluate(const std::vector<State>& q, const std::vector<double>& 
 template <Residual::FaceMode kMode>
 long Residual::face_fluxes(const std::vector<State>& q, const std::vector<double>& face_speed) {
   const mesh::TetMesh& m = mesh_;
-  const mesh::Index nf = m.n_faces(), ni = m.n_interior_faces;
+  const mesh::Index ni = m.n_interior_faces;
   const bool moving = !face_speed.empty();
   const GasConstants gas = gas_constants_;  // (in registers: the loop's stores might alias members)
   const FluxScheme scheme = config_.scheme;
   long fallbacks = 0;
+  // The owned cells' faces: the interior ones a prefix (faces are sorted by owner), the boundary
+  // ones listed (every face, in one process).
+  const mesh::Index active = active_interior_faces_, count = active + mesh::Index(active_boundary_faces_.size());
+  const mesh::Index* boundary = active_boundary_faces_.data();
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
-  for (mesh::Index f = 0; f < nf; ++f) {
+  for (mesh::Index i = 0; i < count; ++i) {
+    const mesh::Index f = i < active ? i : boundary[i - active];
     const double area = m.face_area[f].norm();
     const Vec3 n = m.face_area[f] * (1.0 / area);
     const double a_t = moving ? face_speed[f] : 0.0;

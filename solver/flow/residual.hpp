@@ -19,6 +19,7 @@
 #include "gas.hpp"
 #include "reconstruction.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/distribution.hpp"
 
 namespace ft::flow {
 
@@ -152,7 +153,8 @@ class Residual {
   // flipping between the orders every step stalls a steady run (or, in the unsteady regions of
   // a capsule's lee side, feeds an instability).
   void end_fallback_step();
-  long first_order_cells() const { return first_order_count_; }
+  // Cells held at first order (in a distributed run: owned by any rank).
+  long first_order_cells() const;
   // Every held cell back to second order (a steady run, once its transient is over: the answer
   // should not depend on which cells the path troubled); returns how many.
   long release_held_cells();
@@ -166,6 +168,30 @@ class Residual {
   // motion/rigid_motion.hpp): FlowConfig::body_axes_limiter limits the velocity's components in
   // the axes r e_x, r e_y, r e_z. The identity (the default) for a body as meshed.
   void set_body_rotation(const Eigen::Matrix3d& r);
+  // A distributed run (parallel/distribution.hpp): the mesh is this rank's piece. The time
+  // steppers take the ghosts' states from their owners before each evaluation, the norms and
+  // loads sum the owned cells over the ranks, and end_fallback_step() takes the ghosts' holding
+  // from their owners. Null (the default): one process.
+  // Also restricts the computation to the piece's owned cells (set_computed_cells).
+  void set_distribution(parallel::Distribution* d) {
+    distribution_ = d;
+    if (d)
+      set_computed_cells(d->owned_cells(), d->computed_cells(), d->computed_nodes());
+    else
+      set_computed_cells(mesh_.n_cells(), mesh_.n_cells(), mesh_.n_nodes());
+  }
+  parallel::Distribution* distribution() const { return distribution_; }
+  // A distributed run's piece (parallel/sub_mesh.hpp: owned cells first, then the face ghosts,
+  // and their nodes first): evaluate() computes the residual of cells [0, owned) only (the rest
+  // get zero), the nodal averages of nodes [0, nodes), the limiter of cells [0, computed), and
+  // the fluxes of the owned cells' faces. The default is every cell and node.
+  void set_computed_cells(mesh::Index owned, mesh::Index computed, mesh::Index nodes);
+  mesh::Index owned_cells() const { return owned_cells_; }
+  mesh::Index computed_cells() const { return computed_cells_; }
+  // The faces evaluate() computes: interior faces [0, active_interior_faces()) (faces are sorted
+  // by owner), and the boundary faces listed (all of them by default).
+  mesh::Index active_interior_faces() const { return active_interior_faces_; }
+  const std::vector<mesh::Index>& active_boundary_faces() const { return active_boundary_faces_; }
   // Switch the spatial order (a steady run starts at first order).
   void set_order(int order);
   // Limiter freezing for steady runs: the next evaluate() records, per face side and variable,
@@ -290,6 +316,9 @@ class Residual {
   std::vector<State> source_volume_;                   // S(x_i) V_i, if a source is given
   long first_order_count_ = 0;
   long fallbacks_ = 0;
+  parallel::Distribution* distribution_ = nullptr;
+  mesh::Index owned_cells_ = 0, computed_cells_ = 0, computed_nodes_ = 0, active_interior_faces_ = 0;
+  std::vector<mesh::Index> active_boundary_faces_;  // set_computed_cells (all by default)
   enum class Freeze { Off, Recording, Frozen } freeze_state_ = Freeze::Off;
   mutable std::vector<std::array<float, 5>> phi_;  // per face side (2 f + side)
 };

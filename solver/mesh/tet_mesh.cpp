@@ -251,10 +251,22 @@ TetMesh TetMesh::build(RawMesh raw, const std::string& src, bool renumber) {
     m.face_owner[f] = F.owner;
     m.face_neighbour[f] = F.neighbour;
     m.cell_faces[F.owner][F.local] = Index(f);
-    // The neighbour's local face with the same node set.
+    // The neighbour's local face with the same node set. Both cells have positive volume, so
+    // their outward orders of the face must be opposite: the same order means both lie on the
+    // same side of it (the cells overlap; a mesh whose nodes moved too far).
     const auto key = sorted3(m.face_nodes[f]);
-    for (int k = 0; k < 4; ++k)
-      if (sorted3(local_nodes(F.neighbour, k)) == key) m.cell_faces[F.neighbour][k] = Index(f);
+    for (int k = 0; k < 4; ++k) {
+      const std::array<Index, 3> other = local_nodes(F.neighbour, k);
+      if (sorted3(other) != key) continue;
+      m.cell_faces[F.neighbour][k] = Index(f);
+      const auto& a = m.face_nodes[f];
+      const bool same_order = (other[0] == a[0] && other[1] == a[1]) || (other[0] == a[1] && other[1] == a[2]) ||
+                              (other[0] == a[2] && other[1] == a[0]);
+      if (same_order)
+        throw MeshError(src + ": cells " + std::to_string(F.owner) + " and " + std::to_string(F.neighbour) +
+                        " lie on the same side of their shared face (nodes " + fmt_nodes(key) +
+                        "): the mesh is tangled");
+    }
   }
   m.boundary_tag.resize(boundary.size());
   for (size_t b = 0; b < boundary.size(); ++b) {

@@ -7,6 +7,7 @@
 #include <deque>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "base/seconds_since.hpp"
 #include "newton_krylov.hpp"
@@ -48,14 +49,16 @@ flow::FlowConfig flow_config_from_case(const CaseOptions& c) {
 }
 
 namespace {
-double rms_density_residual(const mesh::TetMesh& m, const std::vector<flow::State>& r) {
+// Over the owned cells of every rank in a distributed run (d).
+double rms_density_residual(const mesh::TetMesh& m, const std::vector<flow::State>& r,
+                            const parallel::Distribution* d) {
   double s = 0;
 #pragma omp parallel for reduction(+ : s) schedule(static)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
-    const double v = r[c][0] / m.volume[c];
+    const double v = d && !d->owned(c) ? 0.0 : r[c][0] / m.volume[c];
     s += v * v;
   }
-  return std::sqrt(s / m.n_cells());
+  return d ? std::sqrt(d->sum(s) / double(d->global_cells())) : std::sqrt(s / m.n_cells());
 }
 }  // namespace
 
@@ -64,6 +67,10 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   const auto t0 = std::chrono::steady_clock::now();
   const mesh::TetMesh& m = residual.mesh();
   const auto& fs = residual.config().free_stream;
+  parallel::Distribution* dist = residual.distribution();
+  if (dist && c.steady.solver == SteadySolver::Newton)
+    throw std::invalid_argument(
+        "steady.solver 'newton' runs in one process; a distributed run takes 'lu_sgs' or 'rk4'");
   timestep::RungeKutta4 rk(residual);
   std::vector<double> lambda(q.size()), dt(q.size()), p_wall;
   // LU-SGS (time/lu_sgs.hpp) with no physical term: R* = R, the diagonal V / dtau + 1/2 sum lambda.
@@ -104,7 +111,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
     double r = 0, step_cfl = cfl;
     if (lu_sgs) {
       residual.evaluate(q, {}, r_lu);
-      r = rms_density_residual(m, r_lu);
+      r = rms_density_residual(m, r_lu, dist);
       // A Newton step that raised the residual tenfold (or to NaN), or twenty that did not lower it
       // an order: back to LU-SGS (from the state before the step).
       const bool diverged = newton_on && !(r <= 10.0 * r_before);
@@ -119,7 +126,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
         newton_on = false;
         newton.reset();
         residual.evaluate(q, {}, r_lu);
-        r = rms_density_residual(m, r_lu);
+        r = rms_density_residual(m, r_lu, dist);
       }
       const bool second_order = residual.config().order == order && !residual.limiter_recording();
       if (newton && !newton_on && second_order && it > 0 && std::log10(r_first / r) >= c.steady.newton_after_orders)
@@ -135,26 +142,35 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
         // held cell changes the operator that the Newton steps solve.
         lu->apply(q, dq, it, vacuum_fix);
       } else {
+        // Distributed: LU-SGS sweeps each rank's owned cells (a block-Jacobi coupling between
+        // the pieces that changes the path, not the fixed point); the ghosts then take their
+        // owners' new states.
         lu->solve(q, r_lu, {}, m.volume, 0.0, cfl, dq);
         lu->apply(q, dq, it, vacuum_fix);
+        if (dist) dist->exchange(q);
       }
       // Cells the update had to cut back are held at first order from now on, as in a dual-time
       // step, but not for the first-order start's transient, which is first order anyway.
-      const auto& troubled = lu->troubled_cells();
-      if (!newton_on && !troubled.empty() && residual.config().order == order) {
+      std::vector<mesh::Index> troubled = lu->troubled_cells();
+      if (dist)  // a ghost's cut-back is its owner's to decide
+        troubled.erase(std::remove_if(troubled.begin(), troubled.end(), [&](mesh::Index k) { return !dist->owned(k); }),
+                       troubled.end());
+      // (the count over the ranks: every rank holds and releases at the same iterations)
+      const long troubled_count = dist ? long(dist->sum(double(troubled.size()))) : long(troubled.size());
+      if (!newton_on && troubled_count > 0 && residual.config().order == order) {
         residual.set_fallback_cells(troubled, q);
         residual.end_fallback_step();
         for (mesh::Index k : troubled) ++lu_fallback_steps[size_t(k)];
         last_held_it = it;
       }
-      fallback_cells = newton_on ? 0 : long(troubled.size());
+      fallback_cells = newton_on ? 0 : troubled_count;
     } else {
       timestep::time_steps(residual, q, cfl, true, lambda, dt);
       rk.step(q, dt, it + 1, /*local_steps=*/true);  // (numbered from 1, as the history is)
-      r = rms_density_residual(m, rk.first_stage_residual());
-      fallback_cells = rk.fallback_cells();
+      r = rms_density_residual(m, rk.first_stage_residual(), dist);
+      fallback_cells = dist ? long(dist->sum(double(rk.fallback_cells()))) : rk.fallback_cells();
       if (fallback_cells > 0 && residual.config().order == order) last_held_it = it;
-      vacuum_cells = rk.vacuum_cells();
+      vacuum_cells = dist ? long(dist->sum(double(rk.vacuum_cells()))) : rk.vacuum_cells();
     }
     if (it == 0) r_first = r;
     // Once no cell has been troubled for a while, the held ones go back to second order: the
@@ -168,7 +184,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
                 << c.steady.release_held_after << " iterations without a new one)\n";
     }
     residual.boundary_pressure(q, p_wall);
-    out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity);
+    out.loads = flow::body_loads(m, p_wall, fs, c.geometry.center_of_gravity, dist);
     out.iterations = it + 1;
     out.residual_drop_orders = r > 0 ? std::log10(r_first / r) : (r == 0 ? 16.0 : 0.0);  // NaN: none
     cm_window.push_back(out.loads.cm);

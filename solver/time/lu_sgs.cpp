@@ -34,12 +34,17 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
   const mesh::TetMesh& m = residual_.mesh();
   const flow::Gas& gas = residual_.config().gas;
   const flow::GasConstants constants(gas);
-  const mesh::Index nf = m.n_faces(), nc = m.n_cells();
+  const mesh::Index nc = m.n_cells();
   const bool moving = !face_speed.empty();
   // What the serial sweeps need of each cell and face, computed once here on all threads: the
-  // state's 1 / rho, velocity and pressure, the unit normals and areas, and 1 / D_i.
+  // state's 1 / rho, velocity and pressure, the unit normals and areas, and 1 / D_i. A distributed
+  // run's piece needs them of its owned cells and their faces (and the face ghosts' states).
+  const mesh::Index swept = residual_.owned_cells(), computed = residual_.computed_cells();
+  const mesh::Index active = residual_.active_interior_faces();
+  const std::vector<mesh::Index>& boundary = residual_.active_boundary_faces();
+  const mesh::Index face_count = active + mesh::Index(boundary.size());
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < nc; ++c) {
+  for (mesh::Index c = 0; c < computed; ++c) {
     const flow::PrimitiveArray w = flow::to_primitive(gas, q[c]);
     cell_state_[c] = {1.0 / w[0], w[1], w[2], w[3], w[4]};
   }
@@ -49,7 +54,8 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
     return std::abs(velocity(c).dot(n) - a_t) + std::sqrt(constants.gamma * w[4] * w[0]);
   };
 #pragma omp parallel for schedule(static)
-  for (mesh::Index f = 0; f < nf; ++f) {
+  for (mesh::Index i = 0; i < face_count; ++i) {
+    const mesh::Index f = i < active ? i : boundary[size_t(i - active)];
     const double area = m.face_area[f].norm();
     const flow::Vec3 n = m.face_area[f] * (1.0 / area);
     face_normal_[f] = n;
@@ -61,7 +67,7 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
     face_lambda_[f] = lambda * area;
   }
 #pragma omp parallel for schedule(static)
-  for (mesh::Index c = 0; c < nc; ++c) {
+  for (mesh::Index c = 0; c < swept; ++c) {
     double sum = 0;
     for (mesh::Index f : m.cell_faces[c]) sum += face_lambda_[f];
     lambda_sum_[c] = sum;
@@ -86,17 +92,20 @@ void LuSgs::solve(const std::vector<flow::State>& q, const std::vector<flow::Sta
   };
   mesh::Index first_nonfinite = nc;  // where a NaN would enter the sweeps (apply() names it)
 #pragma omp parallel for reduction(min : first_nonfinite) schedule(static)
-  for (mesh::Index c = 0; c < nc; ++c) {
+  for (mesh::Index c = 0; c < swept; ++c) {
     bool finite = std::isfinite(diagonal_[c]);
     for (double v : r_star[c]) finite = finite && std::isfinite(v);
     if (!finite) first_nonfinite = std::min(first_nonfinite, c);
   }
   nonfinite_cell_ = first_nonfinite < nc ? first_nonfinite : -1;
   // Each block of cells sweeps on its own (the couplings to other blocks left out), the blocks
-  // on all threads: the same bits on any number of threads.
+  // on all threads: the same bits on any number of threads. A distributed run's piece sweeps its
+  // owned cells (numbered first), its ghosts' changes zero: a block-Jacobi coupling between the
+  // ranks' pieces too.
+  for (mesh::Index c = swept; c < nc; ++c) dq[c] = flow::State{};
 #pragma omp parallel for schedule(static)
   for (int b = 0; b < blocks_; ++b) {
-    const mesh::Index lo = mesh::Index(long(nc) * b / blocks_), hi = mesh::Index(long(nc) * (b + 1) / blocks_);
+    const mesh::Index lo = mesh::Index(long(swept) * b / blocks_), hi = mesh::Index(long(swept) * (b + 1) / blocks_);
     for (mesh::Index i = lo; i < hi; ++i) {  // forward: the block's lower neighbours are done
       const flow::State acc = off_diagonal(i, [i, lo](mesh::Index j) { return j < i && j >= lo; });
       for (int k = 0; k < 5; ++k) dq[i][k] = (-r_star[i][k] - acc[k]) * inverse_diagonal_[i];

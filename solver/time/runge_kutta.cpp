@@ -55,7 +55,9 @@ bool admissible(const flow::Gas& gas, const flow::State& q) { return gas.admissi
 std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& q) const {
   const auto& m = residual_.mesh();
   const auto& gas = residual_.config().gas;
-  auto bad = [&](mesh::Index c) { return !admissible(gas, q[c]); };
+  // (a ghost's state is its owner's to judge: its own update here used a residual that may be wrong)
+  const parallel::Distribution* d = residual_.distribution();
+  auto bad = [&](mesh::Index c) { return (!d || d->owned(c)) && !admissible(gas, q[c]); };
   long count = 0;  // a parallel count first: almost always zero, and then nothing is allocated
 #pragma omp parallel for reduction(+ : count) schedule(static)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) count += bad(c);
@@ -91,13 +93,15 @@ const std::vector<double> kNoFaceSpeed;
 double RungeKutta4::unsteady_norm() const {
   const auto& m = residual_.mesh();
   const PhysicalTimeTerm& p = *physical_;
+  const parallel::Distribution* d = residual_.distribution();
   double sum = 0;  // serial: the same sum whatever the threads (it decides when iterations stop)
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
+    if (d && !d->owned(c)) continue;
     const double v = (*p.volume)[c];
     const double r = (r0_[c][0] + (p.a0 * v * q0_[c][0] + p.rest[c][0]) / p.dt) / v;
     sum += r * r;
   }
-  return std::sqrt(sum / double(m.n_cells()));
+  return d ? std::sqrt(d->sum(sum) / double(d->global_cells())) : std::sqrt(sum / double(m.n_cells()));
 }
 
 void RungeKutta4::update_cell(std::vector<flow::State>& q, mesh::Index c, double s) const {
@@ -132,6 +136,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   vacuum_cells_ = 0;
   if (ale_) ale_->begin_step();
   for (int k = 0; k < 4; ++k) {
+    if (parallel::Distribution* d = residual_.distribution()) d->exchange(q);  // the ghosts' stage states
     q_in_ = q;
     if (ale_) {
       positions_(k, kStageCoefficients[k], q_in_, x_stage_);
@@ -207,7 +212,15 @@ void time_steps(const flow::Residual& residual, const std::vector<flow::State>& 
     dt[c] = cfl * m.volume[c] / lambda[c];
     dt_min = std::min(dt_min, dt[c]);
   }
-  if (!local) std::fill(dt.begin(), dt.end(), dt_min);
+  if (!local) {
+    if (const parallel::Distribution* d = residual.distribution()) {
+      dt_min = 1e300;  // over the owned cells of every rank
+      for (mesh::Index c = 0; c < m.n_cells(); ++c)
+        if (d->owned(c)) dt_min = std::min(dt_min, dt[c]);
+      dt_min = -d->max(-dt_min);
+    }
+    std::fill(dt.begin(), dt.end(), dt_min);
+  }
 }
 
 }  // namespace ft::timestep
