@@ -17,6 +17,8 @@
 #                solver, files, cases, studies' arithmetic) and their run; the file readers under
 #                the sanitizers are make fuzz's (the mesher, command-line and verification tests
 #                take minutes each in Debug)
+#   make scaling-doc  docs/scaling.md: the fine mesh's METIS partitions into 2 to 512 parts and the
+#                model of a distributed iteration's efficiency (freetrim partition)
 BUILD      ?= build
 BUILD_TYPE ?= Release
 NATIVE     ?= OFF
@@ -43,7 +45,7 @@ FUZZ_DEPS = clang libclang-rt-14-dev libomp-dev
 #             under ASan + UBSan in build-fuzz/, each run for FUZZ_SECONDS (default 60)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build test run verify debug clean bad-inputs-table fuzz install
+.PHONY: all deps configure build test run verify debug clean bad-inputs-table scaling-doc fuzz install
 
 all: build
 
@@ -84,6 +86,10 @@ debug:
 	  ctest --output-on-failure -j$(JOBS) -L unit --no-tests=error
 
 # docs/bad_inputs.md: what each bad input gets, from the runs of tests/bad_inputs_test.sh.
+# docs/scaling.md: the fine mesh's partitions and the scaling model on this machine
+scaling-doc: build
+	OMP_NUM_THREADS=1 $(BUILD)/bin/freetrim partition --level fine --parts 2,8,64,512 --markdown docs/scaling.md
+
 bad-inputs-table: build
 	tests/bad_inputs_test.sh $(BUILD)/bin/freetrim $(CURDIR) docs/bad_inputs.md
 

@@ -169,9 +169,10 @@ class Residual {
   // the axes r e_x, r e_y, r e_z. The identity (the default) for a body as meshed.
   void set_body_rotation(const Eigen::Matrix3d& r);
   // A distributed run (parallel/distribution.hpp): the mesh is this rank's piece. The time
-  // steppers take the ghosts' states from their owners before each evaluation, the norms and
-  // loads sum the owned cells over the ranks, and end_fallback_step() takes the ghosts' holding
-  // from their owners. Null (the default): one process.
+  // steppers leave q with its ghosts' states taken from their owners after every update (before
+  // each evaluation, the loads' among them), the norms and loads sum the owned cells over the
+  // ranks, and end_fallback_step() takes the ghosts' holding from their owners. Null (the
+  // default): one process.
   // Also restricts the computation to the piece's owned cells (set_computed_cells).
   void set_distribution(parallel::Distribution* d) {
     distribution_ = d;

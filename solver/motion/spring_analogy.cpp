@@ -42,6 +42,23 @@ SpringAnalogy::SpringAnalogy(const mesh::TetMesh& m, SpringModel model, int32_t 
     node_edge_[fill[a]] = e, node_other_[fill[a]++] = b;
     node_edge_[fill[b]] = e, node_other_[fill[b]++] = a;
   }
+  mark_near_body_edges();
+  update_stiffness(m.x);
+}
+
+void SpringAnalogy::set_distribution(parallel::Distribution* d) {
+  distribution_ = d;
+  if (!d) return;
+  // A node at the piece's edge may be on the body through faces of cells the piece lacks: its
+  // owner knows, and the layer's edges and the stiffness follow.
+  d->exchange_nodes(kind_);
+  mark_near_body_edges();
+  update_stiffness(x0_);
+}
+
+void SpringAnalogy::mark_near_body_edges() {
+  const mesh::TetMesh& m = mesh_;
+  std::fill(near_body_edge_.begin(), near_body_edge_.end(), 0);
   // The element layer adjacent to the moving body (or core): every edge of a cell with a moving node.
   auto edge_of = [&](mesh::Index a, mesh::Index b) {
     for (mesh::Index k = node_edge_offset_[a]; k < node_edge_offset_[a + 1]; ++k)
@@ -55,7 +72,6 @@ SpringAnalogy::SpringAnalogy(const mesh::TetMesh& m, SpringModel model, int32_t 
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) near_body_edge_[edge_of(t[i], t[j])] = 1;
   }
-  update_stiffness(m.x);
 }
 
 void SpringAnalogy::update_stiffness(const std::vector<mesh::Vec3>& x) {
@@ -97,6 +113,7 @@ void SpringAnalogy::update_stiffness(const std::vector<mesh::Vec3>& x) {
 
 void SpringAnalogy::jacobi() {
   const mesh::Index n = mesh_.n_nodes();
+  if (distribution_) distribution_->exchange_nodes(d_);  // (the moving nodes another rank knows as such)
   for (int it = 0; it < iterations_; ++it) {
 #pragma omp parallel for schedule(static)
     for (mesh::Index i = 0; i < n; ++i) {
@@ -114,6 +131,7 @@ void SpringAnalogy::jacobi() {
       d_next_[i] = s / ks;
     }
     d_.swap(d_next_);
+    if (distribution_) distribution_->exchange_nodes(d_);
   }
 }
 

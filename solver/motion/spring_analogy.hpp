@@ -27,6 +27,7 @@
 
 #include "base/archive.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/distribution.hpp"
 
 namespace ft::motion {
 
@@ -57,6 +58,9 @@ class SpringAnalogy {
   void deform(const BodyDisplacement& d_body, std::vector<mesh::Vec3>& x);
 
   const std::vector<double>& stiffness() const { return k_; }  // per edge
+  // A distributed run's piece: the nodes other ranks own take their displacements from them
+  // before the sweeps and after each one (parallel/distribution.hpp). Null: one process.
+  void set_distribution(parallel::Distribution* d);
   int jacobi_iterations() const { return iterations_; }
   // Recompute the stiffness from positions x (the solves do so every stiffness_interval).
   void update_stiffness(const std::vector<mesh::Vec3>& x);
@@ -66,6 +70,7 @@ class SpringAnalogy {
 
  private:
   void jacobi();
+  void mark_near_body_edges();  // near_body_edge_ from kind_
 
   const mesh::TetMesh& mesh_;
   SpringModel model_;
@@ -75,6 +80,7 @@ class SpringAnalogy {
   std::vector<char> near_body_edge_;                                    // edge of a cell touching the moving boundary
   std::vector<mesh::Index> node_edge_offset_, node_edge_, node_other_;  // CSR node -> (edge, other node)
   std::vector<double> k_;
+  parallel::Distribution* distribution_ = nullptr;
 };
 
 template <class BodyDisplacement>

@@ -19,6 +19,14 @@ class Distribution {
     static_assert(std::is_trivially_copyable_v<T>);
     exchange_bytes(v.data(), sizeof(T));
   }
+  // v[n] of every node n this rank does not own (SubMesh::node_owner) from the rank that does.
+  // (Eigen's fixed-size vectors are plain arrays of doubles, copied as bytes, though Eigen
+  // declares their copy operations.)
+  template <class T>
+  void exchange_nodes(std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T> || std::is_same_v<T, mesh::Vec3>);
+    exchange_node_bytes(v.data(), sizeof(T));
+  }
   // Sums and maxima over the ranks, in place (every rank gets the result).
   virtual void sum(double* x, int n) const = 0;
   virtual void max(double* x, int n) const = 0;
@@ -41,6 +49,7 @@ class Distribution {
 
  protected:
   virtual void exchange_bytes(void* data, size_t element_bytes) = 0;
+  virtual void exchange_node_bytes(void* data, size_t element_bytes) = 0;
   mesh::Index owned_cells_ = 0, computed_cells_ = 0, computed_nodes_ = 0;
   long global_cells_ = 0;
 };

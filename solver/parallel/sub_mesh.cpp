@@ -65,11 +65,15 @@ SubMesh extract_sub_mesh(const mesh::TetMesh& whole, const std::vector<int>& par
     s.global_node.push_back(n);
   }
   s.n_computed_nodes = mesh::Index(raw.nodes.size());
+  auto node_owner = [&](mesh::Index n) {
+    return part[size_t(whole.node_cells[size_t(whole.node_cell_offset[size_t(n)])])];
+  };
   for (mesh::Index n : others) {
     local_node[size_t(n)] = mesh::Index(raw.nodes.size());
     raw.nodes.push_back(whole.x[size_t(n)]);
     s.global_node.push_back(n);
   }
+  for (mesh::Index n : s.global_node) s.node_owner.push_back(node_owner(n));
   for (mesh::Index c : s.global_cell) {
     std::array<mesh::Index, 4> t{};
     for (int k = 0; k < 4; ++k) t[size_t(k)] = local_node[size_t(whole.cell_nodes[size_t(c)][size_t(k)])];

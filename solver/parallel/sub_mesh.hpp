@@ -30,6 +30,10 @@ struct SubMesh {
   std::vector<mesh::Index> global_cell;  // per local cell: its index in the whole mesh
   std::vector<mesh::Index> global_node;  // per local node
   std::vector<int> owner;                // per local cell: the part that owns it
+  // Per local node: the part that owns it, the owner of its lowest-numbered cell in the whole
+  // mesh. That part's piece holds every cell round the node (it is a node of an owned cell), so
+  // a node-wise iteration (the spring analogy's Jacobi sweeps) is exact there.
+  std::vector<int> node_owner;
   int part = 0;
   mesh::Index n_owned = 0;
   mesh::Index n_computed = 0;        // owned and face ghosts: the cells whose limited face values are computed

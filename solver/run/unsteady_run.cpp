@@ -39,6 +39,7 @@ UnsteadyRun::UnsteadyRun(flow::Residual& residual_, mesh::TetMesh& m_, std::vect
       fitted_(c_.dynamics.trim_fit_time, c_.dynamics.trim_fit_deg),
       cycle_({c_.dynamics.limit_cycle_periods, c_.dynamics.limit_cycle_amplitude_tol,
               c_.dynamics.limit_cycle_mean_tol_deg}) {
+  springs_.set_distribution(residual.distribution());
   s = free ? dynamics::PitchState{0.0, 0.0} : prescribed(0.0);  // theta(0) = 0 in all modes
   l = loads(q, 0.0);
   if (c.dynamics.inner_limiter != InnerLimiter::Steady)
@@ -56,7 +57,7 @@ UnsteadyRun::UnsteadyRun(flow::Residual& residual_, mesh::TetMesh& m_, std::vect
 flow::Loads UnsteadyRun::loads(const std::vector<flow::State>& state, double theta) {
   const auto& fs = residual.config().free_stream;
   residual.boundary_pressure(state, p_wall_);
-  flow::Loads loads = flow::body_loads(m, p_wall_, fs, c.geometry.center_of_gravity);
+  flow::Loads loads = flow::body_loads(m, p_wall_, fs, c.geometry.center_of_gravity, residual.distribution());
   motion::to_turned_body_axes(loads, theta, fs);
   return loads;
 }
@@ -180,14 +181,25 @@ long UnsteadyRun::read_checkpoint(SchemeState& scheme) {
 }
 
 bool UnsteadyRun::finish_step(long n, int inner_iterations, double inner_drop_orders) {
-  for (mesh::Index k = 0; k < m.n_cells(); ++k)
-    if (!(m.volume[k] > 0)) {
-      std::ostringstream e;
-      const auto& x = m.cell_centroid[k];
-      e << "mesh motion inverted cell " << k << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ") at alpha "
-        << c.flow.alpha_deg + s.theta / kDeg << " deg, step " << n + 1;
-      throw MeshInverted(e.str());
+  // (a distributed run: every rank's owned cells, and every rank stops if one finds one)
+  parallel::Distribution* d = residual.distribution();
+  const mesh::Index checked = d ? d->owned_cells() : m.n_cells();
+  mesh::Index inverted = -1;
+  for (mesh::Index k = 0; k < checked && inverted < 0; ++k)
+    if (!(m.volume[k] > 0)) inverted = k;
+  if (d ? d->max(inverted >= 0 ? 1.0 : 0.0) > 0 : inverted >= 0) {
+    std::ostringstream e;
+    e << "mesh motion inverted ";
+    if (inverted >= 0) {
+      const auto& x = m.cell_centroid[inverted];
+      e << "cell " << inverted << (d ? " of rank " + std::to_string(d->rank()) + "'s piece" : "") << " at (" << x.x()
+        << ", " << x.y() << ", " << x.z() << ")";
+    } else {
+      e << "a cell of another rank's piece";
     }
+    e << " at alpha " << c.flow.alpha_deg + s.theta / kDeg << " deg, step " << n + 1;
+    throw MeshInverted(e.str());
+  }
   const auto t_loads = Clock::now();
   l = loads(q, s.theta);
   out.dynamics_seconds += seconds_since(t_loads);
@@ -201,7 +213,8 @@ bool UnsteadyRun::finish_step(long n, int inner_iterations, double inner_drop_or
   out.cycle_period = cycle_.period();
   out.band_width_deg = criterion_.band_width_deg();
   out.band_mean_deg = criterion_.band_mean_deg();
-  out.max_gcl_residual = std::max(out.max_gcl_residual, ale.gcl_residual());
+  const double gcl = d ? d->max(ale.gcl_residual()) : ale.gcl_residual();
+  out.max_gcl_residual = std::max(out.max_gcl_residual, gcl);
   out.steps = n + 1;
   out.t = t;
   out.cm = l.cm;
@@ -209,7 +222,7 @@ bool UnsteadyRun::finish_step(long n, int inner_iterations, double inner_drop_or
   const auto t_out = Clock::now();
   if (row_ && (n % c.dynamics.history_every == 0 || met || fields_now))
     row_({n + 1, t, out.alpha_deg, s.omega, l.cm, l.ca, l.cn, criterion_.rate(), out.band_width_deg, out.band_mean_deg,
-          out.fit_trim_deg, out.fit_swing_deg, met, ale.gcl_residual(), inner_iterations, inner_drop_orders});
+          out.fit_trim_deg, out.fit_swing_deg, met, gcl, inner_iterations, inner_drop_orders});
   out.output_seconds += seconds_since(t_out);
   if (met) out.stopped_by = "criterion";
   if (cycling) out.stopped_by = "limit_cycle";

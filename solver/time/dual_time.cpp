@@ -1,8 +1,10 @@
 #include "dual_time.hpp"
-#include "base/seconds_since.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include "base/seconds_since.hpp"
 
 namespace ft::timestep {
 
@@ -65,7 +67,19 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
     if (options_.solver == InnerSolver::LuSgs) {
       lu_sgs_.solve(q, r_, ale_.face_speed(), *term_.volume, term_.a0 / term_.dt, options_.cfl, dq_);
       lu_sgs_.apply(q, dq_, step_index, vacuum_fix_);
-      if (!lu_sgs_.troubled_cells().empty()) {  // held at first order from now on, as RungeKutta4's fallback does
+      parallel::Distribution* d = residual_.distribution();
+      if (d) {
+        d->exchange(q);  // the ghosts' new states
+        // A ghost's cut-back is its owner's to decide; every rank holds cells when any does.
+        troubled_.assign(lu_sgs_.troubled_cells().begin(), lu_sgs_.troubled_cells().end());
+        troubled_.erase(std::remove_if(troubled_.begin(), troubled_.end(), [&](mesh::Index k) { return !d->owned(k); }),
+                        troubled_.end());
+        if (d->sum(double(troubled_.size())) > 0) {
+          residual_.set_fallback_cells(troubled_, q);
+          residual_.end_fallback_step();
+        }
+      } else if (!lu_sgs_.troubled_cells()
+                      .empty()) {  // held at first order from now on, as RungeKutta4's fallback does
         residual_.set_fallback_cells(lu_sgs_.troubled_cells(), q);
         residual_.end_fallback_step();
       }
@@ -81,9 +95,11 @@ double DualTime::unsteady_residual(const std::vector<flow::State>& q) {
 #pragma omp parallel for schedule(static)
   for (mesh::Index c = 0; c < nc; ++c)
     for (int k = 0; k < 5; ++k) r_[c][k] += (term_.a0 * v[c] * q[c][k] + term_.rest[c][k]) / term_.dt;
+  const parallel::Distribution* d = residual_.distribution();
+  const mesh::Index owned = d ? d->owned_cells() : nc;  // (a piece numbers its owned cells first)
   double sum = 0;  // serial: the same sum whatever the threads (it decides when iterations stop)
-  for (mesh::Index c = 0; c < nc; ++c) sum += (r_[c][0] / v[c]) * (r_[c][0] / v[c]);
-  return std::sqrt(sum / double(nc));
+  for (mesh::Index c = 0; c < owned; ++c) sum += (r_[c][0] / v[c]) * (r_[c][0] / v[c]);
+  return d ? std::sqrt(d->sum(sum) / double(d->global_cells())) : std::sqrt(sum / double(nc));
 }
 
 void DualTime::save(base::ArchiveWriter& w) const {

@@ -136,7 +136,7 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
   vacuum_cells_ = 0;
   if (ale_) ale_->begin_step();
   for (int k = 0; k < 4; ++k) {
-    if (parallel::Distribution* d = residual_.distribution()) d->exchange(q);  // the ghosts' stage states
+    if (parallel::Distribution* d = residual_.distribution(); d && k > 0) d->exchange(q);  // the ghosts' stage states
     q_in_ = q;
     if (ale_) {
       positions_(k, kStageCoefficients[k], q_in_, x_stage_);
@@ -190,6 +190,8 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
     }
   }
   residual_.end_fallback_step();
+  // The new level's ghosts, for whatever reads q next (the loads' reconstruction, the next step).
+  if (parallel::Distribution* d = residual_.distribution()) d->exchange(q);
 }
 
 void RungeKutta4::save(base::ArchiveWriter& w) const {

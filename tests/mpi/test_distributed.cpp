@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <random>
 
@@ -16,6 +17,7 @@
 #include "parallel/partition.hpp"
 #include "parallel/sub_mesh.hpp"
 #include "run/steady.hpp"
+#include "run/unsteady.hpp"
 #include "time/runge_kutta.hpp"
 
 using namespace ft;
@@ -174,6 +176,48 @@ TEST(Distributed, SteadyLuSgsReachesTheSerialLoads) {
   EXPECT_NEAR(local.loads.cn, serial.loads.cn, 1e-10);
   EXPECT_NEAR(local.loads.cm, serial.loads.cm, 1e-10);
   EXPECT_GT(std::abs(serial.loads.cn), 1e-3);  // the walls carry a load
+}
+
+// A free pitch of the channel's walls (the body) about its centre, the mesh moved by the note's
+// springs, from the impulsive start: the distributed run's springs, ALE geometry, loads and pitch
+// follow the serial run's. With four-stage inner iterations the path is the serial one (the
+// states to rounding); with LU-SGS's, each rank sweeps its own cells, another path to the same
+// inner solution, which nine orders of inner convergence reach.
+TEST(Distributed, AFreePitchFollowsTheSerialRun) {
+  const mesh::TetMesh whole = channel(8);
+  for (const char* inner : {"rk4", "lu_sgs"}) {
+    nlohmann::ordered_json j = channel_case(R"({})").resolved;
+    j["geometry"]["center_of_gravity"] = {0.5, 0.5, 0.5};
+    j["dynamics"]["mode"] = "free";
+    j["dynamics"]["inner_solver"] = inner;
+    const bool lu = std::string(inner) == "lu_sgs";
+    j["dynamics"]["inner_iterations"] = lu ? 400 : 20;
+    if (lu) j["dynamics"]["inner_orders"] = 9;  // (the inner solution, whatever the path)
+    j["dynamics"]["max_steps"] = 6;
+    j["dynamics"]["fields_every"] = 0;
+    j["dynamics"]["rigid_core_radius"] = 0;
+    const io::Case c = io::parse_case(j.dump(), "channel");
+    auto solve = [&](const mesh::TetMesh& m0, parallel::Distribution* dist) {
+      mesh::TetMesh m = m0;
+      flow::Residual residual(m, run::flow_config_from_case(c));
+      residual.set_distribution(dist);
+      std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+      const run::UnsteadyResult r = run::run_unsteady(residual, m, q, c, {});
+      return std::make_pair(r, q);
+    };
+    const auto [serial, q_serial] = solve(whole, nullptr);
+    Distributed d(whole);
+    const auto [local, q_local] = solve(d.piece.mesh, &d.halo);
+    const double diff = d.difference(q_local, q_serial);
+    if (rank() == 0)
+      std::cout << inner << " inner iterations, " << serial.steps << " steps: alpha " << std::setprecision(12)
+                << serial.alpha_deg << " deg serial, " << local.alpha_deg << " on " << ranks()
+                << " ranks; largest difference of an owned state " << std::setprecision(3) << diff << "\n";
+    EXPECT_EQ(local.steps, serial.steps);
+    EXPECT_GT(std::abs(serial.alpha_deg - c.flow.alpha_deg), 1e-3);  // the walls pitched
+    EXPECT_NEAR(local.alpha_deg, serial.alpha_deg, lu ? 1e-9 : 1e-12);
+    EXPECT_LE(diff, lu ? 1e-7 : 1e-12);
+  }
 }
 
 int main(int argc, char** argv) {
