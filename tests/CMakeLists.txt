@@ -98,7 +98,7 @@ if(FREETRIM_RENDERING)
 endif()
 
 # The distributed run on two MPI ranks against the serial run (FREETRIM_MPI): residuals,
-# four-stage steps and a steady solution's loads. --oversubscribe: two ranks on any machine;
+# four-stage steps, a steady solution's loads and a free pitch; on one rank, bit for bit. --oversubscribe: two ranks on any machine;
 # --allow-run-as-root: CI runs as root.
 if(FREETRIM_MPI)
   add_executable(mpi_tests mpi/test_distributed.cpp)
@@ -106,12 +106,22 @@ if(FREETRIM_MPI)
   target_compile_definitions(mpi_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
   add_test(NAME mpi_2_ranks COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
                                     $<TARGET_FILE:mpi_tests>)
-  set_tests_properties(mpi_2_ranks PROPERTIES PROCESSORS 2 ENVIRONMENT "${FREETRIM_TEST_ENV}")
+  add_test(NAME mpi_1_rank COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root ${MPIEXEC_NUMPROC_FLAG} 1
+                                   $<TARGET_FILE:mpi_tests>)
+  # (vader's single-copy transfers need ptrace rights that containers often withhold)
+  set_tests_properties(mpi_2_ranks PROPERTIES PROCESSORS 2 ENVIRONMENT
+                       "${FREETRIM_TEST_ENV};OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  set_tests_properties(mpi_1_rank PROPERTIES ENVIRONMENT
+                       "${FREETRIM_TEST_ENV};OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endif()
-# Strong scaling 1 -> N ranks of the steady iteration on a capsule mesh (a benchmark, not a test):
+# Strong scaling 1 -> N ranks on capsule meshes (benchmarks, not tests): the steady iteration,
 # mpiexec -n 2 build/bin/scaling_bench medium 20.
 if(FREETRIM_MPI)
   add_executable(scaling_bench mpi/scaling_bench.cpp)
   target_link_libraries(scaling_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
   target_compile_definitions(scaling_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
+  # The note's method to trim on 1 process and on N ranks: mpiexec --bind-to none -n 2 build/bin/trim_bench.
+  add_executable(trim_bench mpi/trim_bench.cpp)
+  target_link_libraries(trim_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
+  target_compile_definitions(trim_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 endif()

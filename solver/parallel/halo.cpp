@@ -72,6 +72,7 @@ Halo::Plan Halo::make_plan(const std::vector<mesh::Index>& global, const std::ve
 }
 
 void Halo::run(Plan& plan, unsigned char* data, size_t element_bytes) {
+  const double t0 = MPI_Wtime();
   if (send_buffer_.size() < plan.send_count * element_bytes) send_buffer_.resize(plan.send_count * element_bytes);
   if (recv_buffer_.size() < plan.recv_count * element_bytes) recv_buffer_.resize(plan.recv_count * element_bytes);
   const int tag = 7;
@@ -94,6 +95,7 @@ void Halo::run(Plan& plan, unsigned char* data, size_t element_bytes) {
     for (size_t k = 0; k < l.recv.size(); ++k)
       std::memcpy(data + size_t(l.recv[k]) * element_bytes, in + k * element_bytes, element_bytes);
   }
+  seconds_ += MPI_Wtime() - t0;
 }
 
 void Halo::exchange_bytes(void* data, size_t element_bytes) {
@@ -103,7 +105,15 @@ void Halo::exchange_node_bytes(void* data, size_t element_bytes) {
   run(nodes_, static_cast<unsigned char*>(data), element_bytes);
 }
 
-void Halo::sum(double* x, int n) const { MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_SUM, comm_); }
-void Halo::max(double* x, int n) const { MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_MAX, comm_); }
+void Halo::sum(double* x, int n) const {
+  const double t0 = MPI_Wtime();
+  MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_SUM, comm_);
+  seconds_ += MPI_Wtime() - t0;
+}
+void Halo::max(double* x, int n) const {
+  const double t0 = MPI_Wtime();
+  MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_MAX, comm_);
+  seconds_ += MPI_Wtime() - t0;
+}
 
 }  // namespace ft::parallel

@@ -27,6 +27,9 @@ class Halo : public Distribution {
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
   int neighbours() const { return int(cells_.links.size()); }
+  // Wall seconds spent in the exchanges and reductions so far: the messages and the waiting for
+  // the slower ranks (imbalance shows here).
+  double communication_seconds() const { return seconds_; }
 
  private:
   struct Link {
@@ -49,6 +52,7 @@ class Halo : public Distribution {
   Plan cells_, nodes_;
   std::vector<unsigned char> send_buffer_, recv_buffer_;
   std::vector<MPI_Request> requests_;
+  mutable double seconds_ = 0;
 };
 
 }  // namespace ft::parallel

@@ -86,6 +86,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
   std::optional<timestep::LuSgs> lu;
   std::vector<flow::State> r_lu, dq;
   std::vector<int32_t> lu_fallback_steps;
+  std::vector<mesh::Index> troubled;  // the cells an LU-SGS update cut back (a distributed run's: owned ones)
   const timestep::LuSgs::VacuumFix vacuum_fix = [&rk](const flow::State& before, flow::State& after) {
     return rk.fix_if_vacuum(before, after);
   };
@@ -151,7 +152,7 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
       }
       // Cells the update had to cut back are held at first order from now on, as in a dual-time
       // step, but not for the first-order start's transient, which is first order anyway.
-      std::vector<mesh::Index> troubled = lu->troubled_cells();
+      troubled.assign(lu->troubled_cells().begin(), lu->troubled_cells().end());  // (its capacity kept)
       if (dist)  // a ghost's cut-back is its owner's to decide
         troubled.erase(std::remove_if(troubled.begin(), troubled.end(), [&](mesh::Index k) { return !dist->owned(k); }),
                        troubled.end());

@@ -8,7 +8,6 @@
 //   mpiexec -n 2 scaling_bench [LEVEL [ITERATIONS [CASE]]]   (LEVEL coarse, medium or fine)
 #include <mpi.h>
 #include <omp.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +17,7 @@
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "parallel/halo.hpp"
+#include "quiet_barrier.hpp"
 #include "parallel/partition.hpp"
 #include "parallel/sub_mesh.hpp"
 #include "run/steady.hpp"
@@ -25,17 +25,6 @@
 using namespace ft;
 
 namespace {
-// Wait for the other ranks without spinning on a core (MPI_Barrier busy-polls).
-void quiet_barrier() {
-  MPI_Request req;
-  MPI_Ibarrier(MPI_COMM_WORLD, &req);
-  int done = 0;
-  while (!done) {
-    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
-    if (!done) usleep(2000);
-  }
-}
-
 // One process's mesh, sent from rank 0 (which meshes it or reads the mesh cache).
 mesh::RawMesh shared_mesh(const std::string& level, int rank) {
   mesh::RawMesh raw;

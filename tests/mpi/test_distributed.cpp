@@ -120,7 +120,7 @@ TEST(Distributed, EachOwnedCellsResidualIsTheSerialOne) {
     std::cout << ranks() << " ranks, " << whole.n_cells() << " cells; rank 0 owns " << d.piece.n_owned << " and has "
               << d.piece.n_ghosts() << " ghosts from " << d.halo.neighbours()
               << " neighbour(s); largest difference of an owned residual " << diff << " of the largest\n";
-  EXPECT_LE(diff, 1e-13);
+  EXPECT_LE(diff, ranks() == 1 ? 0.0 : 1e-13);
 }
 
 // Thirty four-stage steps with local time steps from the free stream: the ghosts are exchanged
@@ -147,7 +147,7 @@ TEST(Distributed, FourStageStepsFollowTheSerialRun) {
   const std::vector<flow::State> serial = run(whole, nullptr), local = run(d.piece.mesh, &d.halo);
   const double diff = d.difference(local, serial);
   if (rank() == 0) std::cout << "after 30 steps, largest difference of an owned state " << diff << " of the largest\n";
-  EXPECT_LE(diff, 1e-13);
+  EXPECT_LE(diff, ranks() == 1 ? 0.0 : 1e-13);
 }
 
 // A steady solution converged ten orders by LU-SGS: the distributed run sweeps each piece
@@ -173,8 +173,8 @@ TEST(Distributed, SteadyLuSgsReachesTheSerialLoads) {
               << local.loads.cn - serial.loads.cn << "\n";
   EXPECT_EQ(serial.stopped_by, "residual");
   EXPECT_EQ(local.stopped_by, "residual");
-  EXPECT_NEAR(local.loads.cn, serial.loads.cn, 1e-10);
-  EXPECT_NEAR(local.loads.cm, serial.loads.cm, 1e-10);
+  EXPECT_NEAR(local.loads.cn, serial.loads.cn, ranks() == 1 ? 0.0 : 1e-10);
+  EXPECT_NEAR(local.loads.cm, serial.loads.cm, ranks() == 1 ? 0.0 : 1e-10);
   EXPECT_GT(std::abs(serial.loads.cn), 1e-3);  // the walls carry a load
 }
 
@@ -215,8 +215,8 @@ TEST(Distributed, AFreePitchFollowsTheSerialRun) {
                 << " ranks; largest difference of an owned state " << std::setprecision(3) << diff << "\n";
     EXPECT_EQ(local.steps, serial.steps);
     EXPECT_GT(std::abs(serial.alpha_deg - c.flow.alpha_deg), 1e-3);  // the walls pitched
-    EXPECT_NEAR(local.alpha_deg, serial.alpha_deg, lu ? 1e-9 : 1e-12);
-    EXPECT_LE(diff, lu ? 1e-7 : 1e-12);
+    EXPECT_NEAR(local.alpha_deg, serial.alpha_deg, ranks() == 1 ? 0.0 : lu ? 1e-9 : 1e-12);
+    EXPECT_LE(diff, ranks() == 1 ? 0.0 : lu ? 1e-7 : 1e-12);
   }
 }
 
