@@ -46,6 +46,9 @@ nlohmann::ordered_json run_partition(const std::string& level, const std::vector
   const mesh::TetMesh m =
       mesh::TetMesh::build(meshgen::generate_mesh(io::reference_capsule_case(level)), "capsule " + level);
   const double nc = m.n_cells();
+  // The partitions first: a part count the mesh cannot hold stops here, before the timing.
+  std::vector<std::vector<int>> partitions;
+  for (int p : parts) partitions.push_back(parallel::partition_cells(m, p));
   // w: this machine's seconds per cell of one steady LU-SGS iteration on one thread.
   nlohmann::ordered_json j = io::load_case(case_path).resolved;
   j["steady"]["solver"] = "lu_sgs";
@@ -83,8 +86,9 @@ nlohmann::ordered_json run_partition(const std::string& level, const std::vector
   // The ghosts' growth with the part's size, fitted as ghosts = C n^(2/3) (a part's surface).
   double c_fit = 0, c_face = 0;  // all ghosts, face ghosts
   int max_neighbours = 0;
-  for (int p : parts) {
-    const parallel::PartitionStats s = parallel::partition_stats(m, parallel::partition_cells(m, p), p);
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const int p = parts[i];
+    const parallel::PartitionStats s = parallel::partition_stats(m, partitions[i], p);
     const double n = s.mean_owned();
     long worst = 0, worst_states = 0;
     for (const parallel::PartStats& ps : s.per_part)

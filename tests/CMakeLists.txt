@@ -103,6 +103,7 @@ endif()
 if(FREETRIM_MPI)
   add_executable(mpi_tests mpi/test_distributed.cpp)
   target_link_libraries(mpi_tests PRIVATE ft_mpi ft_core GTest::gtest)
+  target_include_directories(mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(mpi_tests PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
   add_test(NAME mpi_2_ranks COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
                                     $<TARGET_FILE:mpi_tests>)

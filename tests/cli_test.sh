@@ -296,6 +296,19 @@ import json, sys
 e = json.loads(open('$work/estimate.out').read().splitlines()[-1])
 sys.exit(0 if e['alpha_trim_deg'] > 0 and e['dcm_dalpha_per_rad'] < 0 and len(e['scan']['cm']) == 91 else 1)"
 
+# METIS's partitions of the coarse mesh: every cell owned once, ghosts and neighbours growing with
+# the parts, a modelled efficiency in (0, 1]; part counts the mesh cannot hold refused.
+check "partition" bash -c "'$exe' partition --level coarse --parts 2,4 --case '$src/cases/note_case3.json' --json >'$work/partition.out'"
+check "partition: the parts hold the mesh" python3 -c "
+import json, sys
+r = json.loads(open('$work/partition.out').read().splitlines()[-1])
+p2, p4 = r['partitions']
+ok = abs(p2['mean_owned'] * 2 - r['cells']) < 1e-6 and p2['max_owned'] >= p2['mean_owned']
+ok = ok and 0 < p2['ghosts_per_owned'] < p4['ghosts_per_owned'] and p2['max_neighbours'] == 1
+ok = ok and all(0 < x['efficiency'] <= 1 for x in r['partitions'] + r['extrapolated'])
+sys.exit(0 if ok else 1)"
+expect_error "partition: more parts than cells" 1 "parts for a mesh of" "$exe" partition --level coarse --parts 1000000
+
 # The trim solver on the coarse mesh at first order: its angle, then a steady run from the free
 # stream at that angle has Cm within what the tolerance allows (1e-4 deg times the slope).
 cat >"$work/trim.json" <<JSON

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <random>
 
 #include "flow/residual.hpp"
 #include "io/case_file.hpp"
@@ -14,6 +13,7 @@
 #include "parallel/partition.hpp"
 #include "parallel/partition_stats.hpp"
 #include "parallel/sub_mesh.hpp"
+#include "residual_fixtures.hpp"
 #include "run/steady.hpp"
 
 using namespace ft;
@@ -30,22 +30,6 @@ const mesh::TetMesh& box() {
     return mesh::TetMesh::build(mesh::box_mesh(s), "box");
   }();
   return m;
-}
-
-// A state the limiter works on: the free stream with random perturbations of 5 %, and behind
-// a plane a jump to a third of its speed and twice its pressure (a shock-like front).
-std::vector<flow::State> rough_state(const mesh::TetMesh& m, const flow::FlowConfig& cfg) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.05, 0.05);
-  const flow::PrimitiveArray w_inf = flow::to_primitive(cfg.gas, cfg.free_stream.state());
-  std::vector<flow::State> q(size_t(m.n_cells()));
-  for (mesh::Index c = 0; c < m.n_cells(); ++c) {
-    flow::PrimitiveArray w = w_inf;
-    if (m.cell_centroid[size_t(c)].dot(mesh::Vec3(1, 0.3, 0.2)) < 0.55) w[1] /= 3, w[2] /= 3, w[3] /= 3, w[4] *= 2;
-    for (double& v : w) v *= 1 + u(rng);
-    q[size_t(c)] = flow::to_conserved(cfg.gas, w);
-  }
-  return q;
 }
 
 // The largest difference, relative to the largest residual, between the owned cells of each of

@@ -31,41 +31,43 @@ PartitionStats partition_stats(const mesh::TetMesh& m, const std::vector<int>& p
   return s;
 }
 
+namespace {
+// The largest, or the mean over the parts, of what f gives of each part.
+template <class F>
+double largest(const std::vector<PartStats>& parts, F f) {
+  double v = 0;
+  for (const PartStats& p : parts) v = std::max(v, double(f(p)));
+  return v;
+}
+template <class F>
+double mean(const std::vector<PartStats>& parts, F f) {
+  double v = 0;
+  for (const PartStats& p : parts) v += double(f(p));
+  return v / double(parts.size());
+}
+}  // namespace
+
 double PartitionStats::mean_owned() const { return double(cells) / parts; }
 long PartitionStats::max_owned() const {
-  long v = 0;
-  for (const PartStats& p : per_part) v = std::max(v, p.owned);
-  return v;
+  return long(largest(per_part, [](const PartStats& p) { return p.owned; }));
 }
 double PartitionStats::mean_ghost_ratio() const {
-  double v = 0;
-  for (const PartStats& p : per_part) v += double(p.ghosts) / double(p.owned);
-  return v / parts;
+  return mean(per_part, [](const PartStats& p) { return double(p.ghosts) / double(p.owned); });
 }
 double PartitionStats::work_imbalance() const {
-  long v = 0;
-  for (const PartStats& p : per_part) v = std::max(v, p.owned + p.face_ghosts);
-  return double(v) / mean_owned();
+  return largest(per_part, [](const PartStats& p) { return p.owned + p.face_ghosts; }) / mean_owned();
 }
 double PartitionStats::mean_neighbours() const {
-  double v = 0;
-  for (const PartStats& p : per_part) v += p.neighbours;
-  return v / parts;
+  return mean(per_part, [](const PartStats& p) { return p.neighbours; });
 }
 int PartitionStats::max_neighbours() const {
-  int v = 0;
-  for (const PartStats& p : per_part) v = std::max(v, p.neighbours);
-  return v;
+  return int(largest(per_part, [](const PartStats& p) { return p.neighbours; }));
 }
 double PartitionStats::mean_sent() const {
-  double v = 0;
-  for (const PartStats& p : per_part) v += double(p.sent);
-  return v / parts;
+  return mean(per_part, [](const PartStats& p) { return p.sent; });
 }
 long PartitionStats::max_received() const {
-  long v = 0;
-  for (const PartStats& p : per_part) v = std::max(v, p.ghosts);
-  return v;
+  return long(largest(per_part, [](const PartStats& p) { return p.ghosts; }));
 }
 
 }  // namespace ft::parallel

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "parallel/halo.hpp"
@@ -43,7 +44,7 @@ Trim to_trim(const mesh::TetMesh& m0, const io::Case& c, parallel::Distribution*
   const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, {});
   t.steps = u.steps, t.alpha = u.alpha_deg, t.band_mean = u.band_mean_deg, t.stopped_by = u.stopped_by;
   t.flow_seconds = u.flow_seconds, t.motion_seconds = u.motion_seconds;
-  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.seconds = base::seconds_since(t0);
   return t;
 }
 }  // namespace
