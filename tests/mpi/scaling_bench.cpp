@@ -17,7 +17,7 @@
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "parallel/halo.hpp"
-#include "quiet_barrier.hpp"
+#include "mpi_bench.hpp"
 #include "parallel/partition.hpp"
 #include "parallel/sub_mesh.hpp"
 #include "run/steady.hpp"
@@ -54,10 +54,7 @@ run::SteadyResult iterate(const mesh::TetMesh& m, const io::Case& c, parallel::D
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const auto [rank, ranks] = start_mpi(&argc, &argv);
   const std::string level = argc > 1 ? argv[1] : "medium";
   const long iterations = argc > 2 ? std::atol(argv[2]) : 20;
   const std::string case_path = argc > 3 ? argv[3] : FREETRIM_SOURCE_DIR "/cases/note_case3.json";

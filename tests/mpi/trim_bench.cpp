@@ -16,7 +16,7 @@
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
 #include "parallel/halo.hpp"
-#include "quiet_barrier.hpp"
+#include "mpi_bench.hpp"
 #include "parallel/partition.hpp"
 #include "parallel/sub_mesh.hpp"
 #include "run/steady.hpp"
@@ -50,10 +50,7 @@ Trim to_trim(const mesh::TetMesh& m0, const io::Case& c, parallel::Distribution*
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const auto [rank, ranks] = start_mpi(&argc, &argv);
   const std::string case_path = argc > 1 ? argv[1] : FREETRIM_SOURCE_DIR "/cases/note_case3.json";
   if (const char* cache = std::getenv("FREETRIM_MESH_CACHE")) meshgen::set_mesh_cache(cache);
   io::Case c = io::load_case(case_path);
