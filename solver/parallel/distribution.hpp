@@ -40,6 +40,13 @@ class Distribution {
   }
   // The piece's cells are numbered owned first, then the face ghosts (sub_mesh.hpp).
   bool owned(mesh::Index c) const { return c < owned_cells_; }
+  // Keeps the owned cells of a list that a local decision made (cells an update cut back: a
+  // ghost's is its owner's to decide), and returns their number over all ranks, so that every
+  // rank acts on it together. Collective.
+  long keep_owned(std::vector<mesh::Index>& cells) const {
+    std::erase_if(cells, [this](mesh::Index c) { return !owned(c); });
+    return long(sum(double(cells.size())));
+  }
   mesh::Index owned_cells() const { return owned_cells_; }
   mesh::Index computed_cells() const { return computed_cells_; }  // owned and face ghosts
   mesh::Index computed_nodes() const { return computed_nodes_; }  // their nodes, numbered first

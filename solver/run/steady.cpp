@@ -153,11 +153,9 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
       // Cells the update had to cut back are held at first order from now on, as in a dual-time
       // step, but not for the first-order start's transient, which is first order anyway.
       troubled.assign(lu->troubled_cells().begin(), lu->troubled_cells().end());  // (its capacity kept)
-      if (dist)  // a ghost's cut-back is its owner's to decide
-        troubled.erase(std::remove_if(troubled.begin(), troubled.end(), [&](mesh::Index k) { return !dist->owned(k); }),
-                       troubled.end());
-      // (the count over the ranks: every rank holds and releases at the same iterations)
-      const long troubled_count = dist ? long(dist->sum(double(troubled.size()))) : long(troubled.size());
+      // (in a distributed run the owned ones, counted over the ranks: every rank holds and
+      // releases at the same iterations)
+      const long troubled_count = dist ? dist->keep_owned(troubled) : long(troubled.size());
       if (!newton_on && troubled_count > 0 && residual.config().order == order) {
         residual.set_fallback_cells(troubled, q);
         residual.end_fallback_step();

@@ -1,6 +1,5 @@
 #include "dual_time.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -67,20 +66,13 @@ int DualTime::step(std::vector<flow::State>& q, const std::vector<mesh::Vec3>& x
     if (options_.solver == InnerSolver::LuSgs) {
       lu_sgs_.solve(q, r_, ale_.face_speed(), *term_.volume, term_.a0 / term_.dt, options_.cfl, dq_);
       lu_sgs_.apply(q, dq_, step_index, vacuum_fix_);
+      // Cells held at first order from now on, as RungeKutta4's fallback does (in a distributed
+      // run after the ghosts took their owners' new states, and by the count over the ranks).
       parallel::Distribution* d = residual_.distribution();
-      if (d) {
-        d->exchange(q);  // the ghosts' new states
-        // A ghost's cut-back is its owner's to decide; every rank holds cells when any does.
-        troubled_.assign(lu_sgs_.troubled_cells().begin(), lu_sgs_.troubled_cells().end());
-        troubled_.erase(std::remove_if(troubled_.begin(), troubled_.end(), [&](mesh::Index k) { return !d->owned(k); }),
-                        troubled_.end());
-        if (d->sum(double(troubled_.size())) > 0) {
-          residual_.set_fallback_cells(troubled_, q);
-          residual_.end_fallback_step();
-        }
-      } else if (!lu_sgs_.troubled_cells()
-                      .empty()) {  // held at first order from now on, as RungeKutta4's fallback does
-        residual_.set_fallback_cells(lu_sgs_.troubled_cells(), q);
+      if (d) d->exchange(q);
+      troubled_.assign(lu_sgs_.troubled_cells().begin(), lu_sgs_.troubled_cells().end());
+      if ((d ? d->keep_owned(troubled_) : long(troubled_.size())) > 0) {
+        residual_.set_fallback_cells(troubled_, q);
         residual_.end_fallback_step();
       }
     }

@@ -66,7 +66,7 @@ class DualTime {
   std::vector<double> lambda_, dtau_;
   LuSgs lu_sgs_;
   std::vector<flow::State> r_, dq_;    // LU-SGS: R*, the update
-  std::vector<mesh::Index> troubled_;  // a distributed run's: the owned cells LU-SGS cut back
+  std::vector<mesh::Index> troubled_;  // the cells LU-SGS cut back (a distributed run's: owned ones)
   LuSgs::VacuumFix vacuum_fix_;
   double unsteady_residual(const std::vector<flow::State>& q);  // LU-SGS: R* into r_, its norm
   double first_ = 0, last_ = 0, geometry_seconds_ = 0;
