@@ -119,10 +119,11 @@ void Residual::set_computed_cells(mesh::Index owned, mesh::Index computed, mesh:
 
 long Residual::first_order_cells() const {
   if (!distribution_) return first_order_count_;
-  double held = 0;
-  for (mesh::Index c = 0; c < mesh::Index(first_order_cell_.size()); ++c)
-    held += distribution_->owned(c) && first_order_cell_[size_t(c)] != kSecondOrder;
-  return long(distribution_->sum(held));
+  // (the owned cells are numbered first; the list is empty until a first fallback)
+  const mesh::Index owned = std::min(owned_cells_, mesh::Index(first_order_cell_.size()));
+  const auto held = std::count_if(first_order_cell_.begin(), first_order_cell_.begin() + owned,
+                                  [](char k) { return k != kSecondOrder; });
+  return long(distribution_->sum(double(held)));
 }
 
 long Residual::release_held_cells() {
