@@ -23,6 +23,8 @@
 #include "partition.hpp"
 #include "mesh_step.hpp"
 #include "output_folder.hpp"
+#include "placement.hpp"
+#include "ranks.hpp"
 #include "resume_check.hpp"
 #include "run/unsteady.hpp"
 #include "run_case.hpp"
@@ -92,8 +94,14 @@ int cmd_run(const CaseArgs& a) {
                                                                           : "free-stream speed")
             << "\n";
   const std::string dir = out_dir(a, c);
-  if (a.resume && !std::filesystem::exists(dir + "/checkpoint.bin")) {
-    std::cerr << "error: --resume: no " << dir << "/checkpoint.bin (nothing to resume)\n";
+  // (distributed: this rank's piece; a run is resumed on as many ranks as it ran on)
+  const std::string checkpoint = ft::app::piece_path(dir + "/checkpoint.bin");
+  if (a.resume && !std::filesystem::exists(checkpoint)) {
+    std::cerr << "error: --resume: no " << checkpoint << " (nothing to resume"
+              << (ft::app::ranks().distributed() || std::filesystem::exists(dir + "/pieces")
+                      ? "; a run is resumed on the number of ranks it ran on"
+                      : "")
+              << ")\n";
     return 2;
   }
   if (a.resume && a.force) {
@@ -103,9 +111,9 @@ int cmd_run(const CaseArgs& a) {
   if (a.resume) {
     // The case the checkpoint was made with, recorded in it (case.json in the folder can be
     // edited): a key that changes the flow, mesh or motion must be the same.
-    const nlohmann::ordered_json before = ft::run::checkpoint_case(dir + "/checkpoint.bin");
+    const nlohmann::ordered_json before = ft::run::checkpoint_case(checkpoint);
     if (const auto diff = ft::app::case_differences(before, c.resolved); !diff.empty()) {
-      std::cerr << "error: --resume: " << c.source << " differs from the case of " << dir << "/checkpoint.bin in "
+      std::cerr << "error: --resume: " << c.source << " differs from the case of " << checkpoint << " in "
                 << diff.size() << (diff.size() == 1 ? " key that changes" : " keys that change")
                 << " the computed flow, mesh or motion: " << ft::app::list_of(diff)
                 << "; only the stopping keys (trim criterion, max_steps, limit cycle) and the output "
@@ -156,8 +164,12 @@ int cmd_run(const CaseArgs& a) {
   ft::io::Case mesh_case = c;
   if (a.resume) mesh_case.mesh.file = dir + "/mesh.ftm";  // the very mesh of the checkpoint
   // A new run replaces an earlier one's outputs once its inputs are read; a resume keeps them.
-  auto step = a.resume ? ft::app::run_mesh_step(mesh_case, dir, true)
-                       : ft::app::run_mesh_step(mesh_case, dir, true, prepare_folder(a, c));
+  // Distributed, rank 0 meshes (and writes the mesh files) and sends the mesh to the others.
+  ft::app::MeshStep step;
+  if (ft::app::ranks().root())
+    step = a.resume ? ft::app::run_mesh_step(mesh_case, dir, true)
+                    : ft::app::run_mesh_step(mesh_case, dir, true, prepare_folder(a, c));
+  ft::app::broadcast_mesh(step.mesh, step.summary);
   const nlohmann::ordered_json summary = ft::app::run_case(c, step.mesh, dir, step.summary, a.resume);
   if (a.json) std::cout << summary.dump() << "\n";
   // incomplete runs say why in summary.json
@@ -201,6 +213,8 @@ int cmd_schema(bool json, bool note) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun: MPI, this process's rank, and stdout from rank 0 only (ranks.hpp).
+  ft::app::RanksSession session(&argc, &argv);
   std::cout.setf(std::ios::unitbuf);  // progress lines appear as they are written, also in logs
   // The mesh cache: a folder where each mesh is made once (make verify sets one for each call).
   if (const char* cache = std::getenv("FREETRIM_MESH_CACHE"); cache != nullptr) ft::meshgen::set_mesh_cache(cache);
@@ -372,6 +386,18 @@ int main(int argc, char** argv) {
   partition->add_flag("--json", partition_json, "End stdout with one line of JSON: the figures");
 
   CLI11_PARSE(app, argc, argv);
+  const ft::app::Ranks& ranks = ft::app::ranks();
+  if (ranks.distributed() && !(*run || *sweep || *verify || *bench)) {
+    if (ranks.root())
+      std::cerr << "error: freetrim " << app.get_subcommands().front()->get_name()
+                << " runs in one process; on " << ranks.ranks
+                << " MPI ranks only run, sweep, verify and bench are distributed\n";
+    return 2;
+  }
+  // An error on one rank of several stops every rank (another may wait for it in an exchange);
+  // its line names the rank.
+  const std::string where =
+      ranks.distributed() ? "rank " + std::to_string(ranks.rank) + " of " + std::to_string(ranks.ranks) + ": " : "";
   try {
     if (*mesh) return cmd_mesh(mesh_args);
     if (*run) return cmd_run(run_args);
@@ -424,27 +450,27 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const ft::io::CaseError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    std::cerr << where + "error: " + e.what() + "\n";
+    return session.failed(2);
   } catch (const ft::mesh::MeshError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    std::cerr << where + "error: " + e.what() + "\n";
+    return session.failed(2);
   } catch (const ft::io::CheckpointError& e) {  // read before anything is written: a bad input
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    std::cerr << where + "error: " + e.what() + "\n";
+    return session.failed(2);
   } catch (const ft::app::FolderError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    std::cerr << where + "error: " + e.what() + "\n";
+    return session.failed(2);
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory (an input asks for more than this machine has)\n";
-    return 1;
+    std::cerr << where + "error: out of memory (an input asks for more than this machine has)\n";
+    return session.failed(1);
   } catch (const nlohmann::json::exception& e) {
     // Inputs are checked where they are read (naming the file and the key); this is a bug's net.
-    std::cerr << "error: unexpected JSON value: " << ft::io::cut(e.what(), 200) << "\n";
-    return 1;
+    std::cerr << where + "error: unexpected JSON value: " + ft::io::cut(e.what(), 200) + "\n";
+    return session.failed(1);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << ft::io::cut(e.what(), 2000) << "\n";
-    return 1;
+    std::cerr << where + "error: " + ft::io::cut(e.what(), 2000) + "\n";
+    return session.failed(1);
   }
   return 0;
 }

@@ -31,13 +31,16 @@ bool is_output_name(const std::string& f) {
                                               "surface.vtu",
                                               "fields.pvd",
                                               "last_good_fields.vtu",
+                                              "fields.pvtu",
+                                              "surface.pvtu",
+                                              "last_good_fields.pvtu",
                                               "sweep.csv",
                                               "sweep_summary.json",
                                               "index.html"};
   if (std::find(names.begin(), names.end(), f) != names.end()) return true;
   // The series and the sweep's angles, the report's pictures, temporaries of atomic writes.
-  return starts_ends(f, "fields_", ".vtu") || starts_ends(f, "surface_", ".vtu") || starts_ends(f, "", ".png") ||
-         starts_ends(f, "", ".tmp");
+  return starts_ends(f, "fields_", ".vtu") || starts_ends(f, "surface_", ".vtu") || starts_ends(f, "fields_", ".pvtu") ||
+         starts_ends(f, "surface_", ".pvtu") || starts_ends(f, "", ".png") || starts_ends(f, "", ".tmp");
 }
 }  // namespace
 
@@ -47,7 +50,8 @@ std::vector<std::string> earlier_outputs(const std::string& dir) {
   if (!fs::is_directory(dir, e)) return out;
   for (const auto& entry : fs::directory_iterator(dir, e)) {
     const std::string name = entry.path().filename().string();
-    if (!entry.is_directory(e) && is_output_name(name)) out.push_back(name);
+    // pieces/: a distributed run's per-rank files (app/placement.hpp), all its own.
+    if (entry.is_directory(e) ? name == "pieces" : is_output_name(name)) out.push_back(name);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -75,7 +79,7 @@ void prepare_output_folder(const std::string& dir, const nlohmann::ordered_json&
   std::cout << "replacing the outputs of an earlier " << (why.empty() ? "run of this case" : "run (--force)") << " in "
             << dir << " (" << files.size() << " files)\n";
   for (const auto& f : files) {
-    fs::remove(fs::path(dir) / f, e);
+    fs::remove_all(fs::path(dir) / f, e);
     if (e) throw FolderError("output folder " + dir + ": cannot remove " + f + ": " + e.message());
   }
 }

@@ -25,6 +25,8 @@
 #include "io/input_file.hpp"
 #include "io/output_file.hpp"
 #include "io/vtu_fields.hpp"
+#include "placement.hpp"
+#include "ranks.hpp"
 #include "run/steady.hpp"
 #include "run/unsteady.hpp"
 #include "time/runge_kutta.hpp"
@@ -34,14 +36,20 @@ namespace ft::app {
 namespace {
 
 // The steady history, written as it grows (a run that fails keeps it up to the failure).
+// (Rank 0's: every rank has the same rows.)
 class HistoryFile {
  public:
-  explicit HistoryFile(const std::string& path) : out_(path) {
+  explicit HistoryFile(const std::string& path) {
+    if (!ranks().root()) return;
+    out_.open(path);
     out_ << "iteration,time,residual_rho,ca,cn,cm,alpha_deg,first_order_cells,fallback_cells,vacuum_cells\n"
          << std::setprecision(12);
   }
-  void close(const std::string& path) { io::close_checked(out_, path); }
+  void close(const std::string& path) {
+    if (ranks().root()) io::close_checked(out_, path);
+  }
   void write(const run::HistoryRow& r) {
+    if (!ranks().root()) return;
     out_ << r.iteration << ",0," << r.residual_rho << "," << r.ca << "," << r.cn << "," << r.cm << "," << r.alpha_deg
          << "," << r.first_order_cells << "," << r.fallback_cells << "," << r.vacuum_cells << "\n"
          << std::flush;
@@ -80,16 +88,22 @@ void report_fallback_cells(const mesh::TetMesh& m, const std::vector<flow::State
   out["fallback_cells_most"] = top;
 }
 
-// Where the steady residual lives: its density component per unit volume in each cell (for
-// fields.vtu), the largest cells and how few cells hold 90 % of its square (printed and kept).
-std::vector<double> density_residual_summary(const mesh::TetMesh& m, flow::Residual& residual,
+// Where the steady residual lives: its density component per unit volume in each cell of the
+// placement's mesh (for fields.vtu), and, from rank 0 over the whole mesh, the largest cells and
+// how few cells hold 90 % of its square (printed and kept).
+std::vector<double> density_residual_summary(const Placement& place, flow::Residual& residual,
                                              const std::vector<flow::State>& q, nlohmann::ordered_json& out) {
+  const mesh::TetMesh& here = place.mesh();
   std::vector<flow::State> r(q.size());
   residual.evaluate(q, {}, r);
-  std::vector<double> rho(q.size());
+  std::vector<double> local(q.size());
+  for (mesh::Index c = 0; c < here.n_cells(); ++c) local[c] = r[c][0] / here.volume[c];
+  const std::vector<double> rho = place.on_root(local);
+  if (!place.root()) return local;
+  const mesh::TetMesh& m = place.whole();
   double total = 0;
-  for (mesh::Index c = 0; c < m.n_cells(); ++c) rho[c] = r[c][0] / m.volume[c], total += rho[c] * rho[c];
-  std::vector<mesh::Index> order(q.size());
+  for (double v : rho) total += v * v;
+  std::vector<mesh::Index> order(rho.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](mesh::Index a, mesh::Index b) { return std::abs(rho[a]) > std::abs(rho[b]); });
@@ -107,7 +121,7 @@ std::vector<double> density_residual_summary(const mesh::TetMesh& m, flow::Resid
   }
   out["residual_cells_90_percent"] = cells_90;
   out["residual_largest"] = top;
-  return rho;
+  return local;
 }
 
 // The total enthalpy's deviation from the free stream's (flow/total_enthalpy.hpp): printed and
@@ -199,10 +213,10 @@ void load_steady_start(const std::string& path, const std::string& fingerprint, 
 }
 }  // namespace
 
-// The names write_series gives; a checkpoint's list must hold only these (they go into
-// fields.pvd and are opened beside it).
+// The names write_series gives (fields_<step>.vtu, or .pvtu distributed); a checkpoint's list
+// must hold only these (they go into fields.pvd and are opened beside it).
 bool is_series_file_name(const std::string& f) {
-  const std::string head = "fields_", tail = ".vtu";
+  const std::string head = "fields_", tail = f.ends_with(".pvtu") ? ".pvtu" : ".vtu";
   if (f.size() <= head.size() + tail.size() || f.size() > 40) return false;
   if (f.compare(0, head.size(), head) != 0 || f.compare(f.size() - tail.size(), tail.size(), tail) != 0) return false;
   return std::all_of(f.begin() + long(head.size()), f.end() - long(tail.size()),
@@ -216,14 +230,15 @@ extern "C" void request_stop(int) { g_stop = 1; }
 // The time-accurate part of a free or prescribed run, from the steady solution in q (or from
 // dir's checkpoint). The damping rule (dynamics.damping "critical" or "optimal") is applied here,
 // and what it chose goes to s["damping"].
-void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMesh& m, std::vector<flow::State>& q,
-                const std::string& dir, nlohmann::ordered_json& s, bool resume) {
+void run_motion(const io::Case& as_given, const Placement& place, flow::Residual& residual, mesh::TetMesh& m,
+                std::vector<flow::State>& q, const std::string& dir, nlohmann::ordered_json& s, bool resume) {
   nlohmann::ordered_json damping;
   io::Case c = as_given;
   c.dynamics.damping = meshgen::damping_from_rule(as_given, damping);
   if (!damping.empty()) s["damping"] = damping;
   const std::string hist_path = dir + "/history_motion.csv";
-  std::ofstream hist(hist_path, resume ? std::ios::app : std::ios::trunc);
+  std::ofstream hist;  // rank 0's (every rank has the same rows)
+  if (place.root()) hist.open(hist_path, resume ? std::ios::app : std::ios::trunc);
   if (!resume)
     hist << "step,time,alpha_deg,omega,cm,ca,cn,dcm_dt_window,criterion,gcl_residual,inner_iterations,"
             "inner_drop_orders,alpha_band_deg,alpha_band_mean_deg,fit_trim_deg,fit_swing_deg\n";
@@ -239,22 +254,26 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
   // a run stopped on the way still has a valid series).
   std::vector<std::pair<double, std::string>> series;
   auto write_series = [&](long step, double t) {
-    const std::string file = "fields_" + std::to_string(step) + ".vtu";
-    io::write_volume_fields(dir + "/" + file, m, q, residual.config().free_stream);
-    series.emplace_back(t, file);
-    io::write_pvd(dir + "/fields.pvd", series);
+    const std::string file = place.write_fields(dir + "/fields_" + std::to_string(step) + ".vtu", m, q,
+                                                residual.config().free_stream);
+    series.emplace_back(t, std::filesystem::path(file).filename().string());
+    if (place.root()) io::write_pvd(dir + "/fields.pvd", series);
   };
   if (c.dynamics.fields_every > 0 && !resume) write_series(0, 0.0);
   run::Checkpointing ck;
-  ck.path = dir + "/checkpoint.bin";
+  ck.path = piece_path(dir + "/checkpoint.bin");
   ck.case_echo = c.resolved.dump();
   ck.every = c.dynamics.checkpoint_every;
   ck.resume = resume;
   ck.stop = &g_stop;
   ck.save_extra = [&](io::CheckpointWriter& w) {  // where the history and the field series stood
-    hist.flush();                                 // (tellp() of an appending stream is 0 until its first write)
-    if (!hist) throw io::OutputError(hist_path + ": write failed (" + std::strerror(errno) + ")");
-    w.put("output.history_bytes", uint64_t(std::filesystem::file_size(hist_path)));
+    uint64_t bytes = 0;                           // (rank 0's history; the other ranks' pieces hold 0)
+    if (place.root()) {
+      hist.flush();  // (tellp() of an appending stream is 0 until its first write)
+      if (!hist) throw io::OutputError(hist_path + ": write failed (" + std::strerror(errno) + ")");
+      bytes = uint64_t(std::filesystem::file_size(hist_path));
+    }
+    w.put("output.history_bytes", bytes);
     std::vector<double> times;
     std::vector<std::string> files;
     for (const auto& [t, f] : series) times.push_back(t), files.push_back(f);
@@ -264,14 +283,16 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
   ck.load_extra = [&](io::CheckpointReader& r) {  // rows written after the checkpoint go
     uint64_t bytes = 0;
     r.get("output.history_bytes", bytes);
-    hist.flush();
-    // The history may have grown after the checkpoint, never shrunk: a longer length would pad
-    // it with zero bytes.
-    const uint64_t have = std::filesystem::file_size(hist_path);
-    if (bytes > have)
-      r.bad("output.history_bytes", std::to_string(bytes) + " bytes, but " + hist_path + " holds " +
-                                        std::to_string(have) + " (the history is not this checkpoint's)");
-    std::filesystem::resize_file(hist_path, bytes);
+    if (place.root()) {
+      hist.flush();
+      // The history may have grown after the checkpoint, never shrunk: a longer length would pad
+      // it with zero bytes.
+      const uint64_t have = std::filesystem::file_size(hist_path);
+      if (bytes > have)
+        r.bad("output.history_bytes", std::to_string(bytes) + " bytes, but " + hist_path + " holds " +
+                                          std::to_string(have) + " (the history is not this checkpoint's)");
+      std::filesystem::resize_file(hist_path, bytes);
+    }
     std::vector<double> times;
     std::vector<std::string> files;
     r.get("output.series_times", times);
@@ -342,7 +363,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
           }
         },
         ck);
-    io::close_checked(hist, hist_path);
+    if (place.root()) io::close_checked(hist, hist_path);
     const bool met = u.stopped_by == "criterion";
     s["motion"] = {{"mode", word(c.dynamics.mode)},
                    {"mesh_motion", word(c.dynamics.mesh_motion)},
@@ -382,7 +403,7 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
                                     {"amplitude_deg", u.cycle_amplitude_deg},
                                     {"period", u.cycle_period},
                                     {"periods", c.dynamics.limit_cycle_periods}};
-    s["pitch_derivatives"] = pitch_derivatives(hist_path, c);
+    if (place.root()) s["pitch_derivatives"] = pitch_derivatives(hist_path, c);
     s["criterion_met"] = met;
     // At a stationary limit cycle the trim angle is the cycle's time mean (criterion_met stays
     // false: the band or eq. 13 did not hold).
@@ -410,11 +431,13 @@ void run_motion(const io::Case& as_given, flow::Residual& residual, mesh::TetMes
       s["status"] = "interrupted";
       s["reason"] = "stopped by a signal after step " + std::to_string(u.steps) + "; continue with --resume";
     }
-    s["motion"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
+    place.with_whole(m, q, [&](const mesh::TetMesh& whole, const std::vector<flow::State>& whole_q) {
+      s["motion"]["total_enthalpy"] = total_enthalpy_summary(whole, whole_q, residual.config().free_stream);
+    });
     // Cells held at first order (flow/residual.hpp: once a cell's update left the admissible set
     // it stays at first order), at the end: the steady start's and those the motion added.
     s["motion"]["first_order_cells"] = residual.first_order_cells();
-    io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
+    place.write_fields(dir + "/fields.vtu", m, q, residual.config().free_stream);
     if (c.dynamics.fields_every > 0 && u.steps % c.dynamics.fields_every != 0) write_series(u.steps, u.t);
     std::cout << "  " << u.steps << " steps, t = " << u.t << ", " << u.wall_seconds << " s (flow " << u.flow_seconds
               << ", mesh motion " << u.motion_seconds << ", dynamics " << u.dynamics_seconds << ", output "
@@ -501,28 +524,31 @@ void write_trim_summary(const run::TrimDriver& trim, const run::SteadyResult& r,
 namespace {
 // A run that does not resume: the steady start (taken from steady.start_from or solved, its
 // fields and summary written), then, in the motion modes, the motion from it. s is the summary.
-void start_and_move(const io::Case& c, const mesh::TetMesh& m, mesh::TetMesh& moving, flow::Residual& residual,
+void start_and_move(const io::Case& c, const Placement& place, mesh::TetMesh& moving, flow::Residual& residual,
                     std::vector<flow::State>& q, const std::string& dir, const nlohmann::ordered_json& mesh_summary,
                     nlohmann::ordered_json& s) {
+  const mesh::TetMesh& m = place.whole();
   // The steady start's fields and body surface (taken or solved), and where its residual is.
   nlohmann::ordered_json residual_where;
   auto write_start_fields = [&](const std::vector<int32_t>& fallback_steps) {
     std::vector<double> p_wall;
-    const std::vector<double> rho_residual = density_residual_summary(m, residual, q, residual_where);
+    const std::vector<double> rho_residual = density_residual_summary(place, residual, q, residual_where);
     residual.boundary_pressure(q, p_wall);
-    io::write_volume_fields(dir + "/fields.vtu", m, q, residual.config().free_stream, &fallback_steps, &rho_residual);
-    io::write_body_surface(dir + "/surface.vtu", m, p_wall, residual.config().free_stream);
+    const flow::FreeStream& fs = residual.config().free_stream;
+    place.write_fields(dir + "/fields.vtu", moving, q, fs, &fallback_steps, &rho_residual);
+    place.write_surface(dir + "/surface.vtu", moving, p_wall, fs);
   };
   const std::string fingerprint = steady_fingerprint(c, m.n_cells());
-  const std::string& start = c.steady.start_from;
-  if (!start.empty() && std::filesystem::exists(start)) {
+  // (distributed: each rank's piece of it, taken only if every rank has its own)
+  const std::string start = c.steady.start_from.empty() ? std::string() : piece_path(c.steady.start_from);
+  if (!start.empty() && !any_rank(!std::filesystem::exists(start))) {
     std::vector<int32_t> fallback_steps;
     load_steady_start(start, fingerprint, q, residual, s["steady"], fallback_steps);
     s["steady"]["start_from"] = start;
     std::cout << "steady solution at alpha " << c.flow.alpha_deg << " deg taken from " << start << " ("
               << s["steady"]["iterations"] << " iterations there): Cm " << s["steady"]["cm"] << "\n";
-    const std::filesystem::path history = std::filesystem::path(start).parent_path() / "history.csv";
-    if (std::filesystem::exists(history))
+    const std::filesystem::path history = std::filesystem::path(c.steady.start_from).parent_path() / "history.csv";
+    if (place.root() && std::filesystem::exists(history))
       std::filesystem::copy_file(history, dir + "/history.csv", std::filesystem::copy_options::overwrite_existing);
     write_start_fields(fallback_steps);
   } else {
@@ -582,14 +608,20 @@ void start_and_move(const io::Case& c, const mesh::TetMesh& m, mesh::TetMesh& mo
     std::cout << "  " << r.iterations << " iterations (" << r.stopped_by << ", residual down " << r.residual_drop_orders
               << " orders), " << r.seconds << " s: CA " << r.loads.ca << ", CN " << r.loads.cn << ", Cm " << r.loads.cm
               << "\n";
-    report_fallback_cells(m, q, residual.config().free_stream, r.fallback_steps, s["steady"]);
+    {
+      const std::vector<flow::State> whole_q = place.on_root(q);
+      const std::vector<int32_t> whole_steps = place.on_root(r.fallback_steps);
+      if (place.root()) report_fallback_cells(m, whole_q, residual.config().free_stream, whole_steps, s["steady"]);
+    }
     // The state first, then its pictures' fields (a full disk stops the run at the first of them).
-    save_steady_start(dir + "/steady_start.bin", fingerprint, q, residual, s["steady"], r.fallback_steps);
+    save_steady_start(piece_path(dir + "/steady_start.bin"), fingerprint, q, residual, s["steady"], r.fallback_steps);
     write_start_fields(r.fallback_steps);
   }
   for (const auto& [key, value] : residual_where.items()) s["steady"][key] = value;
-  s["steady"]["total_enthalpy"] = total_enthalpy_summary(m, q, residual.config().free_stream);
-  s["steady"]["bow_shock"] = bow_shock_summary(m, q, residual.config().free_stream, c);
+  place.with_whole(moving, q, [&](const mesh::TetMesh& whole, const std::vector<flow::State>& whole_q) {
+    s["steady"]["total_enthalpy"] = total_enthalpy_summary(whole, whole_q, residual.config().free_stream);
+    s["steady"]["bow_shock"] = bow_shock_summary(whole, whole_q, residual.config().free_stream, c);
+  });
   s["steady"]["first_order_cells"] = residual.first_order_cells();
   const bool capped = s["steady"]["stopped_by"] == "max_iterations";
   s["status"] = capped ? "incomplete" : "complete";
@@ -601,8 +633,8 @@ void start_and_move(const io::Case& c, const mesh::TetMesh& m, mesh::TetMesh& mo
   if (c.dynamics.mode != BodyMotion::Fixed && c.dynamics.mode != BodyMotion::Trim) {
     s["status"] = "running";  // what --resume reads if this process is killed
     s["mesh"] = mesh_summary;
-    io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
-    run_motion(c, residual, moving, q, dir, s, false);
+    if (place.root()) io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
+    run_motion(c, place, residual, moving, q, dir, s, false);
   }
 }
 }  // namespace
@@ -621,30 +653,36 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
   s["case"] = c.source;
   s["reference_velocity"] = word(c.flow.reference_velocity);
   s["cells"] = m.n_cells();
-  mesh::TetMesh moving = m;  // the unsteady modes move it
+  const Placement place(m);
+  if (ranks().distributed()) {
+    s["ranks"] = ranks().ranks;
+    std::filesystem::create_directories(dir + "/pieces");  // each rank's files (placement.hpp)
+  }
+  mesh::TetMesh moving = place.mesh();  // the unsteady modes move it
   {
     flow::Residual residual(moving, run::flow_config_from_case(c));
-    std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+    residual.set_distribution(place.distribution());
+    std::vector<flow::State> q(size_t(moving.n_cells()), residual.config().free_stream.state());
     try {
       if (resume) {
         std::cout << "resuming the " << c.dynamics.mode << " motion from " << dir << "/checkpoint.bin\n";
-        run_motion(c, residual, moving, q, dir, s, true);
+        run_motion(c, place, residual, moving, q, dir, s, true);
       } else {
-        start_and_move(c, m, moving, residual, q, dir, mesh_summary, s);
+        start_and_move(c, place, moving, residual, q, dir, mesh_summary, s);
       }
     } catch (const timestep::NonPhysicalState& e) {
       s["status"] = "failed";
       s["reason"] = e.what();
       // q holds the last good level: keep it for a look at what went wrong.
-      io::write_volume_fields(dir + "/last_good_fields.vtu", moving, q, residual.config().free_stream);
-      s["last_good_state"] = dir + "/last_good_fields.vtu";
+      s["last_good_state"] =
+          place.write_fields(dir + "/last_good_fields.vtu", moving, q, residual.config().free_stream);
     }
   }
   s["mesh"] = mesh_summary;
   // The wall time of the solution (steady start and motion, over every resumed part; not the
   // meshing), whether it completed or failed.
   s["solve_seconds"] = s.value("solve_seconds", 0.0) + base::seconds_since(solve_start);
-  io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
+  if (place.root()) io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
   std::cout << "freetrim run: " << s["status"].get<std::string>()
             << (s.contains("reason") ? ": " + s["reason"].get<std::string>() : "") << "\n  wrote " << dir
             << "/summary.json\n";

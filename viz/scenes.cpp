@@ -18,6 +18,8 @@
 #include <vtkCutter.h>
 #include <vtkDataArray.h>
 #include <vtkDataArraySelection.h>
+#include <vtkIdList.h>
+#include <vtkXMLReader.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
@@ -36,6 +38,8 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkMergePoints.h>
+#include <vtkXMLPUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "offscreen.hpp"
@@ -45,14 +49,51 @@ namespace ft::viz {
 namespace {
 namespace fs = std::filesystem;
 
-vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const std::string& path) {
+// A distributed run's pieces as one grid: the points the pieces share (written once per piece)
+// merged, where their coordinates are the same bits, so that faces between pieces are interior.
+vtkSmartPointer<vtkUnstructuredGrid> merged(vtkUnstructuredGrid* g) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkMergePoints> locator;
+  locator->InitPointInsertion(points, g->GetBounds(), g->GetNumberOfPoints());
+  std::vector<vtkIdType> to(size_t(g->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) locator->InsertUniquePoint(g->GetPoint(i), to[size_t(i)]);
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->SetPoints(points);
+  out->Allocate(g->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
+    g->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) ids->SetId(k, to[size_t(ids->GetId(k))]);
+    out->InsertNextCell(g->GetCellType(c), ids);
+  }
+  out->GetCellData()->ShallowCopy(g->GetCellData());
+  return out;
+}
+
+// Cell fields of a .vtu, or of a .pvtu over a distributed run's pieces; array: only that cell
+// array (empty: all).
+vtkSmartPointer<vtkUnstructuredGrid> read_cells(const std::string& path, const std::string& array = "") {
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file");
-  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  const bool pieces = fs::path(path).extension() == ".pvtu";
+  vtkSmartPointer<vtkXMLReader> r;
+  if (pieces)
+    r = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+  else
+    r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   r->SetFileName(path.c_str());
+  if (!array.empty()) {
+    r->UpdateInformation();
+    r->GetCellDataArraySelection()->DisableAllArrays();  // read only the array drawn
+    r->GetCellDataArraySelection()->EnableArray(array.c_str());
+  }
   r->Update();
-  vtkUnstructuredGrid* g = r->GetOutput();
-  if (!g || g->GetNumberOfCells() == 0) throw std::runtime_error(path + ": no cells (not a VTU mesh?)");
-  return g;
+  vtkUnstructuredGrid* g = vtkUnstructuredGrid::SafeDownCast(r->GetOutputDataObject(0));
+  if (!g || g->GetNumberOfCells() == 0)
+    throw std::runtime_error(path + ": no cells (not a " + (pieces ? "PVTU" : "VTU") + " mesh?)");
+  if (!array.empty() && !g->GetCellData()->GetArray(array.c_str()))
+    throw std::runtime_error(path + ": no " + array + " cell array");
+  return pieces ? merged(g) : vtkSmartPointer<vtkUnstructuredGrid>(g);
 }
 
 // The title (large, dark) and a line of small print under it, top left of the window.
@@ -100,13 +141,12 @@ class FieldScene {
   explicit FieldScene(const FieldView& v) : v_(v) {
     if (v.width % 2 || v.height % 2)
       throw std::invalid_argument("viz: a field picture's width and height must be even");
-    reader_->SetFileName("");
     plane_->SetOrigin(0, 0, 0);
     plane_->SetNormal(0, 1, 0);
     // The symmetry plane: cut through the cells (each piece keeps its cell's value), the pieces'
     // points merged, then values at the points from the pieces around them, for smooth colours
     // and isolines.
-    cut_->SetInputConnection(reader_->GetOutputPort());
+    cut_->SetInputData(grid_);
     cut_->SetCutFunction(plane_);
     merged_->SetInputConnection(cut_->GetOutputPort());  // the cutter gives each piece its own points
     plane_points_->SetInputConnection(merged_->GetOutputPort());
@@ -116,7 +156,7 @@ class FieldScene {
     isolines_->ComputeScalarsOff();
     // The body: the boundary near the centre of gravity (the far field is further out); its
     // outline in the plane, and its far half (y > 0), seen through the plane's hole.
-    boundary_->SetInputConnection(reader_->GetOutputPort());
+    boundary_->SetInputData(grid_);
     near_->SetCenter(0.3, 0, 0);
     near_->SetRadius(v.body_radius);
     near_body_->SetInputConnection(boundary_->GetOutputPort());
@@ -140,16 +180,8 @@ class FieldScene {
 
   // Draws one file; the range is the view's or, unset, this file's (rounded outwards).
   void draw(const std::string& fields_vtu, const std::string& title, double label_alpha_deg, const std::string& png) {
-    if (!fs::exists(fields_vtu)) throw std::runtime_error(fields_vtu + ": no such file");
-    reader_->SetFileName(fields_vtu.c_str());
-    reader_->UpdateInformation();
-    reader_->GetCellDataArraySelection()->DisableAllArrays();  // read only the array drawn
-    reader_->GetCellDataArraySelection()->EnableArray(v_.array.c_str());
-    reader_->Update();
-    vtkUnstructuredGrid* g = reader_->GetOutput();
-    if (!g || g->GetNumberOfCells() == 0) throw std::runtime_error(fields_vtu + ": no cells (not a VTU mesh?)");
-    vtkDataArray* a = g->GetCellData()->GetArray(v_.array.c_str());
-    if (!a) throw std::runtime_error(fields_vtu + ": no " + v_.array + " cell array");
+    grid_->ShallowCopy(read_cells(fields_vtu, v_.array));  // the pipeline's input, re-run
+    vtkDataArray* a = grid_->GetCellData()->GetArray(v_.array.c_str());
     if (!built_) build(a);
     double r[2];
     a->GetRange(r);
@@ -318,7 +350,7 @@ class FieldScene {
   bool built_ = false;
   std::string title_, label_format_;
   double isoline_step_ = 0, data_lo_ = NAN, data_hi_ = NAN;
-  vtkNew<vtkXMLUnstructuredGridReader> reader_;
+  vtkNew<vtkUnstructuredGrid> grid_;  // the file drawn
   vtkNew<vtkPlane> plane_;
   vtkNew<vtkCutter> cut_, outline_;
   vtkNew<vtkCleanPolyData> merged_;
@@ -347,15 +379,7 @@ std::pair<double, double> nice_range(double lo, double hi) {
 std::pair<double, double> cell_array_range(const std::vector<std::string>& files, const std::string& array) {
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& f : files) {
-    if (!fs::exists(f)) throw std::runtime_error(f + ": no such file");
-    vtkNew<vtkXMLUnstructuredGridReader> r;
-    r->SetFileName(f.c_str());
-    r->UpdateInformation();
-    r->GetCellDataArraySelection()->DisableAllArrays();
-    r->GetCellDataArraySelection()->EnableArray(array.c_str());
-    r->Update();
-    vtkDataArray* a = r->GetOutput()->GetCellData()->GetArray(array.c_str());
-    if (!a) throw std::runtime_error(f + ": no " + array + " cell array");
+    vtkDataArray* a = read_cells(f, array)->GetCellData()->GetArray(array.c_str());
     double range[2];
     a->GetRange(range);
     lo = std::min(lo, range[0]);
@@ -366,7 +390,7 @@ std::pair<double, double> cell_array_range(const std::vector<std::string>& files
 
 void render_surface_grid(const std::string& mesh_vtu, const std::string& title, const std::string& png, int width,
                          int height) {
-  auto grid = read_vtu(mesh_vtu);
+  auto grid = read_cells(mesh_vtu);
   if (!grid->GetCellData()->GetArray("boundary_tag")) throw std::runtime_error(mesh_vtu + ": no boundary_tag array");
   vtkNew<vtkThreshold> body;  // the body triangles (tag 1)
   body->SetInputData(grid);

@@ -391,9 +391,9 @@ std::vector<std::pair<double, std::string>> field_series(const fs::path& pvd) {
   return out;
 }
 
-// The step of fields_<step>.vtu, or -1.
+// The step of fields_<step>.vtu (.pvtu: a distributed run's), or -1.
 long step_of(const std::string& file) {
-  static const std::regex r("fields_([0-9]+)\\.vtu");
+  static const std::regex r("fields_([0-9]+)\\.p?vtu");
   std::smatch mm;
   return std::regex_match(file, mm, r) ? std::stol(mm[1].str()) : -1;
 }
@@ -457,11 +457,16 @@ json report_run(const fs::path& dir, const json& s) {
   const double stream_alpha = trim_mode ? number(at(s, "steady"), "alpha_deg") : number(flow, "alpha_deg");
   const double alpha0 =
       std::isfinite(number(at(s, "steady"), "alpha_deg")) ? number(at(s, "steady"), "alpha_deg") : stream_alpha;
-  const fs::path initial = fs::exists(dir / "fields_0.vtu") ? dir / "fields_0.vtu" : dir / "fields.vtu";
-  const bool moved = shown != "fixed" && fs::exists(dir / "fields.vtu") && m.is_object();
+  // A field file: <name>.vtu, or a distributed run's <name>.pvtu over its pieces.
+  auto field_file = [&](const std::string& name) {
+    return fs::exists(dir / (name + ".pvtu")) ? dir / (name + ".pvtu") : dir / (name + ".vtu");
+  };
+  const fs::path end = field_file("fields");
+  const fs::path initial = fs::exists(field_file("fields_0")) ? field_file("fields_0") : end;
+  const bool moved = shown != "fixed" && fs::exists(end) && m.is_object();
   std::vector<std::string> field_files;
   if (fs::exists(initial)) field_files.push_back(initial.string());
-  if (moved) field_files.push_back((dir / "fields.vtu").string());
+  if (moved) field_files.push_back(end.string());
 
   // Colour ranges fixed by the free stream, the same for every picture and frame of the run:
   // Cp from the vacuum's -2 / (gamma M^2) to the stagnation point's (behind a normal shock),
@@ -517,7 +522,7 @@ json report_run(const fs::path& dir, const json& s) {
                     v.title = name + ", alpha = " + fixed(alpha_end, 2) +
                               " deg (end, t = " + sig(number(m, "physical_time"), 4) + ")";
                     v.label_alpha_deg = alpha_end;
-                    viz::render_field((dir / "fields.vtu").string(), v, png);
+                    viz::render_field(end.string(), v, png);
                   });
       }
       if (shown != "fixed") r.close();

@@ -45,7 +45,7 @@ void CheckpointWriter::section(const std::string& name, const void* data, size_t
   write(data, bytes);
 }
 
-void CheckpointWriter::commit() {
+void CheckpointWriter::close() {
   const uint64_t h = hash_;
   out_.write(reinterpret_cast<const char*>(&h), sizeof h);
   out_.close();  // errors of buffered writes (a full disk) show at the close
@@ -55,7 +55,13 @@ void CheckpointWriter::commit() {
     std::filesystem::remove(path_ + ".tmp", ignored);
     throw OutputError(path_ + ": write failed (" + std::strerror(err) + "); the previous checkpoint is kept");
   }
-  move_into_place(path_ + ".tmp", path_);
+}
+
+void CheckpointWriter::publish() { move_into_place(path_ + ".tmp", path_); }
+
+void CheckpointWriter::discard() {
+  std::error_code ignored;
+  std::filesystem::remove(path_ + ".tmp", ignored);
 }
 
 CheckpointReader::CheckpointReader(std::string path) : path_(std::move(path)) {

@@ -28,8 +28,18 @@ class CheckpointError : public std::runtime_error {
 class CheckpointWriter : public base::ArchiveWriter {
  public:
   explicit CheckpointWriter(std::string path);
+  CheckpointWriter(CheckpointWriter&&) = default;
   // Write the trailer, close (a full disk shows here at the latest) and move into place.
-  void commit();
+  void commit() {
+    close();
+    publish();
+  }
+  // commit() in two: the trailer and the close (throws OutputError, and removes the temporary,
+  // if the write failed), then the rename over `path`. Between them a distributed run learns
+  // whether every rank's piece was written (run/unsteady_run.cpp).
+  void close();
+  void publish();
+  void discard();  // removes the closed temporary instead
 
  private:
   void write(const void* data, size_t bytes);

@@ -20,6 +20,10 @@ Halo::Halo(MPI_Comm comm, const SubMesh& piece) : comm_(comm) {
   MPI_Allreduce(&owned, &global_cells_, 1, MPI_LONG, MPI_SUM, comm_);
   cells_ = make_plan(piece.global_cell, piece.owner);
   nodes_ = make_plan(piece.global_node, piece.node_owner);
+  gather_cells_ = make_gather(piece.global_cell, piece.owner);
+  gather_nodes_ = make_gather(piece.global_node, piece.node_owner);
+  long nodes = long(gather_nodes_.local.size());
+  MPI_Allreduce(&nodes, &global_nodes_, 1, MPI_LONG, MPI_SUM, comm_);
   requests_.resize(2 * std::max(cells_.links.size(), nodes_.links.size()));
 }
 
@@ -71,6 +75,50 @@ Halo::Plan Halo::make_plan(const std::vector<mesh::Index>& global, const std::ve
   return plan;
 }
 
+Halo::Gather Halo::make_gather(const std::vector<mesh::Index>& global, const std::vector<int>& owner) const {
+  Gather g;
+  std::vector<mesh::Index> ids;
+  for (mesh::Index i = 0; i < mesh::Index(global.size()); ++i)
+    if (owner[size_t(i)] == rank_) g.local.push_back(i), ids.push_back(global[size_t(i)]);
+  int n = int(ids.size());
+  if (rank_ == 0) g.counts.resize(size_t(ranks_));
+  MPI_Gather(&n, 1, MPI_INT, g.counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<int> offsets;
+  if (rank_ == 0) {
+    offsets.resize(size_t(ranks_), 0);
+    for (int r = 1; r < ranks_; ++r) offsets[size_t(r)] = offsets[size_t(r) - 1] + g.counts[size_t(r) - 1];
+    g.global.resize(size_t(offsets.back() + g.counts.back()));
+  }
+  MPI_Gatherv(ids.data(), n, MPI_INT, g.global.data(), g.counts.data(), offsets.data(), MPI_INT, 0, comm_);
+  return g;
+}
+
+void Halo::gather_bytes(bool nodes, const void* local, size_t element_bytes, void* whole) const {
+  const double t0 = MPI_Wtime();
+  const Gather& g = nodes ? gather_nodes_ : gather_cells_;
+  // A one-off for outputs: its buffers are its own, not the time loop's.
+  std::vector<unsigned char> packed(g.local.size() * element_bytes), all;
+  for (size_t k = 0; k < g.local.size(); ++k)
+    std::memcpy(packed.data() + k * element_bytes,
+                static_cast<const unsigned char*>(local) + size_t(g.local[k]) * element_bytes, element_bytes);
+  std::vector<int> counts, offsets;
+  if (rank_ == 0) {
+    all.resize(g.global.size() * element_bytes);
+    counts.resize(size_t(ranks_)), offsets.resize(size_t(ranks_), 0);
+    for (int r = 0; r < ranks_; ++r) {
+      counts[size_t(r)] = int(size_t(g.counts[size_t(r)]) * element_bytes);
+      if (r > 0) offsets[size_t(r)] = offsets[size_t(r) - 1] + counts[size_t(r) - 1];
+    }
+  }
+  MPI_Gatherv(packed.data(), int(packed.size()), MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
+              comm_);
+  if (rank_ == 0)
+    for (size_t k = 0; k < g.global.size(); ++k)
+      std::memcpy(static_cast<unsigned char*>(whole) + size_t(g.global[k]) * element_bytes,
+                  all.data() + k * element_bytes, element_bytes);
+  seconds_ += MPI_Wtime() - t0;
+}
+
 void Halo::run(Plan& plan, unsigned char* data, size_t element_bytes) {
   const double t0 = MPI_Wtime();
   if (send_buffer_.size() < plan.send_count * element_bytes) send_buffer_.resize(plan.send_count * element_bytes);
@@ -110,6 +158,21 @@ void Halo::sum(double* x, int n) const {
   MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_SUM, comm_);
   seconds_ += MPI_Wtime() - t0;
 }
+std::string Halo::first_text(const std::string& mine) const {
+  const double t0 = MPI_Wtime();
+  int from = mine.empty() ? ranks_ : rank_, first = ranks_;
+  MPI_Allreduce(&from, &first, 1, MPI_INT, MPI_MIN, comm_);
+  std::string text;
+  if (first < ranks_) {
+    long n = long(mine.size());
+    MPI_Bcast(&n, 1, MPI_LONG, first, comm_);
+    text = rank_ == first ? mine : std::string(size_t(n), ' ');
+    MPI_Bcast(text.data(), int(n), MPI_CHAR, first, comm_);
+  }
+  seconds_ += MPI_Wtime() - t0;
+  return text;
+}
+
 void Halo::max(double* x, int n) const {
   const double t0 = MPI_Wtime();
   MPI_Allreduce(MPI_IN_PLACE, x, n, MPI_DOUBLE, MPI_MAX, comm_);

@@ -22,6 +22,7 @@ class Halo : public Distribution {
 
   void sum(double* x, int n) const override;
   void max(double* x, int n) const override;
+  std::string first_text(const std::string& mine) const override;
   using Distribution::max;
   using Distribution::sum;
   int rank() const override { return rank_; }
@@ -45,11 +46,21 @@ class Halo : public Distribution {
   // The plan for items with these global ids and owners (per local item).
   Plan make_plan(const std::vector<mesh::Index>& global, const std::vector<int>& owner) const;
   void run(Plan& plan, unsigned char* data, size_t element_bytes);
+  // Who owns what, for the gathers onto rank 0: this rank's owned items (local indices) and, on
+  // rank 0, every rank's item count and their global ids in rank order.
+  struct Gather {
+    std::vector<mesh::Index> local;
+    std::vector<int> counts;
+    std::vector<mesh::Index> global;
+  };
+  Gather make_gather(const std::vector<mesh::Index>& global, const std::vector<int>& owner) const;
+  void gather_bytes(bool nodes, const void* local, size_t element_bytes, void* whole) const override;
   void exchange_bytes(void* data, size_t element_bytes) override;
   void exchange_node_bytes(void* data, size_t element_bytes) override;
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
   Plan cells_, nodes_;
+  Gather gather_cells_, gather_nodes_;
   std::vector<unsigned char> send_buffer_, recv_buffer_;
   std::vector<MPI_Request> requests_;
   mutable double seconds_ = 0;

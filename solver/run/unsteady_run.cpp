@@ -3,10 +3,12 @@
 #include <array>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "base/seconds_since.hpp"
 #include "io/checkpoint.hpp"
+#include "io/output_file.hpp"
 #include "motion/rigid_motion.hpp"
 
 namespace ft::run {
@@ -81,14 +83,61 @@ dynamics::PitchState UnsteadyRun::prescribed(double tk) const {
 }
 
 long UnsteadyRun::start(SchemeState& scheme) {
-  if (checkpoints_.resume) return read_checkpoint(scheme);
-  write_checkpoint(0, scheme);
-  return 0;
+  if (!checkpoints_.resume) {
+    write_checkpoint(0, scheme);
+    return 0;
+  }
+  // Distributed, every rank reads its own piece: one that cannot be read stops every rank with
+  // its error, and pieces of different steps (a run killed while the ranks renamed theirs) are refused.
+  std::string error;
+  long step = 0;
+  try {
+    step = read_checkpoint(scheme);
+  } catch (const io::CheckpointError& e) {
+    error = e.what();
+  }
+  if (const parallel::Distribution* d = residual.distribution()) {
+    error = d->first_text(error);
+    if (error.empty() && d->max(double(step)) != -d->max(-double(step)))
+      error = checkpoints_.path + ": the ranks' checkpoint pieces are of different steps (" + std::to_string(step) +
+              " here; the run stopped while they were being written)";
+  }
+  if (!error.empty()) throw io::CheckpointError(error);
+  l = loads(q, s.theta);
+  out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
+  out.cm = l.cm;
+  out.resumed_from = step;
+  out.steps = step;
+  out.t = t;
+  return step;
 }
 
 // The checkpoint: the run's own state, then the scheme's, then the caller's.
 void UnsteadyRun::write_checkpoint(long steps_done, const SchemeState& scheme) {
   if (checkpoints_.path.empty()) return;
+  const parallel::Distribution* d = residual.distribution();
+  if (!d) {
+    write_checkpoint_file(steps_done, scheme).publish();
+    return;
+  }
+  // Distributed, every rank writes its piece; they are moved into place only once all are
+  // written, so that a full disk on one rank leaves every rank's previous piece.
+  std::string error;
+  std::optional<io::CheckpointWriter> wr;
+  try {
+    wr.emplace(write_checkpoint_file(steps_done, scheme));
+  } catch (const io::OutputError& e) {
+    error = e.what();
+  }
+  error = d->first_text(error);
+  if (!error.empty()) {
+    if (wr) wr->discard();
+    throw io::OutputError(error);
+  }
+  wr->publish();
+}
+
+io::CheckpointWriter UnsteadyRun::write_checkpoint_file(long steps_done, const SchemeState& scheme) {
   io::CheckpointWriter wr(checkpoints_.path);
   wr.put("run.case", checkpoints_.case_echo);  // first: read alone by checkpoint_case before a resume
   wr.put("run.kind", kind_);
@@ -114,7 +163,8 @@ void UnsteadyRun::write_checkpoint(long steps_done, const SchemeState& scheme) {
   springs_.save(wr);
   scheme.save(wr);
   if (checkpoints_.save_extra) checkpoints_.save_extra(wr);
-  wr.commit();
+  wr.close();
+  return wr;
 }
 
 long UnsteadyRun::read_checkpoint(SchemeState& scheme) {
@@ -171,12 +221,6 @@ long UnsteadyRun::read_checkpoint(SchemeState& scheme) {
   springs_.load(rd);
   scheme.load(rd);
   if (checkpoints_.load_extra) checkpoints_.load_extra(rd);
-  l = loads(q, s.theta);
-  out.alpha_deg = c.flow.alpha_deg + s.theta / kDeg;
-  out.cm = l.cm;
-  out.resumed_from = step;
-  out.steps = step;
-  out.t = t;
   return step;
 }
 
@@ -230,7 +274,10 @@ bool UnsteadyRun::finish_step(long n, int inner_iterations, double inner_drop_or
 }
 
 bool UnsteadyRun::after_step(long steps_done, const SchemeState& scheme) {
-  const bool stop = checkpoints_.stop && *checkpoints_.stop != 0;
+  // (distributed: a signal that reached one rank stops them all, after the same step)
+  const bool signalled = checkpoints_.stop && *checkpoints_.stop != 0;
+  const parallel::Distribution* d = residual.distribution();
+  const bool stop = d ? d->any(signalled) : signalled;
   const auto t_out = Clock::now();
   if (stop || (checkpoints_.every > 0 && steps_done % checkpoints_.every == 0)) write_checkpoint(steps_done, scheme);
   out.output_seconds += seconds_since(t_out);

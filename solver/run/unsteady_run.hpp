@@ -70,6 +70,8 @@ class UnsteadyRun {
 
  private:
   void write_checkpoint(long steps_done, const SchemeState& scheme);
+  // This process's checkpoint, written and closed but not yet in place (CheckpointWriter::publish).
+  io::CheckpointWriter write_checkpoint_file(long steps_done, const SchemeState& scheme);
   long read_checkpoint(SchemeState& scheme);
 
   const std::function<void(const UnsteadyRow&)>& row_;

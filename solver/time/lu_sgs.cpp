@@ -155,29 +155,34 @@ void LuSgs::apply(std::vector<flow::State>& q, const std::vector<flow::State>& d
       troubled_flag_[c] = halving > 0 || dq[c][0] < -kCollapse * w.rho;
     }
   }
-  if (bad == nc) {
-#pragma omp parallel for schedule(static)
-    for (mesh::Index c = 0; c < nc; ++c) {
-      if (fraction_[c] == 0.0)
-        q[c] = fixed_[c];
-      else
-        for (int k = 0; k < 5; ++k) q[c][k] += fraction_[c] * dq[c][k];
-    }
-    troubled_.clear();
-    for (mesh::Index c = 0; c < nc; ++c)
-      if (troubled_flag_[c]) troubled_.push_back(c);
-    return;
+  // A distributed run fails on every rank together, with the message of the first rank that found a cell.
+  const mesh::Index origin = bad == nc ? -1 : nonfinite_cell_ >= 0 ? nonfinite_cell_ : bad;
+  std::string why;
+  if (origin >= 0) {
+    const auto& x = residual_.mesh().cell_centroid[origin];
+    std::ostringstream e;
+    e << "non-physical LU-SGS update in cell " << origin;
+    if (const parallel::Distribution* d = residual_.distribution()) e << " of rank " << d->rank() << "'s piece";
+    e << " at (" << x.x() << ", " << x.y() << ", " << x.z() << "), step " << step_index + 1 << ": density "
+      << q[origin][0] << ", pressure " << gas.pressure(q[origin]);
+    if (origin != bad)
+      e << "; its residual is not finite (the sweeps carried it to other cells, down to cell " << bad << ")";
+    else
+      e << ", update of density " << dq[bad][0];
+    why = e.str();
   }
-  const mesh::Index origin = nonfinite_cell_ >= 0 ? nonfinite_cell_ : bad;
-  const auto& x = residual_.mesh().cell_centroid[origin];
-  std::ostringstream e;
-  e << "non-physical LU-SGS update in cell " << origin << " at (" << x.x() << ", " << x.y() << ", " << x.z()
-    << "), step " << step_index + 1 << ": density " << q[origin][0] << ", pressure " << gas.pressure(q[origin]);
-  if (origin != bad)
-    e << "; its residual is not finite (the sweeps carried it to other cells, down to cell " << bad << ")";
-  else
-    e << ", update of density " << dq[bad][0];
-  throw NonPhysicalState(e.str(), origin);
+  if (const parallel::Distribution* d = residual_.distribution()) why = d->first_text(why);
+  if (!why.empty()) throw NonPhysicalState(why, origin);
+#pragma omp parallel for schedule(static)
+  for (mesh::Index c = 0; c < nc; ++c) {
+    if (fraction_[c] == 0.0)
+      q[c] = fixed_[c];
+    else
+      for (int k = 0; k < 5; ++k) q[c][k] += fraction_[c] * dq[c][k];
+  }
+  troubled_.clear();
+  for (mesh::Index c = 0; c < nc; ++c)
+    if (troubled_flag_[c]) troubled_.push_back(c);
 }
 
 }  // namespace ft::timestep

@@ -68,17 +68,18 @@ std::vector<mesh::Index> RungeKutta4::bad_cells(const std::vector<flow::State>& 
   return cells;
 }
 
-void RungeKutta4::fail(const std::vector<flow::State>& q, mesh::Index bad, long iteration, int stage,
-                       bool local_steps) const {
+std::string RungeKutta4::failure(const std::vector<flow::State>& q, mesh::Index bad, long iteration, int stage,
+                                 bool local_steps) const {
   const auto& m = residual_.mesh();
   const auto& x = m.cell_centroid[bad];
   // A steady run's iteration, a dual-time step's pseudo-time iteration, or a time-accurate step.
   const char* what = physical_ ? "pseudo-time iteration" : local_steps ? "iteration" : "time step";
   std::ostringstream s;
-  s << "non-physical state in cell " << bad << " at (" << x.x() << ", " << x.y() << ", " << x.z() << "), " << what
-    << " " << iteration << ", stage " << stage + 1 << ": density " << q[bad][0] << ", pressure "
-    << residual_.config().gas.pressure(q[bad]);
-  throw NonPhysicalState(s.str(), bad);
+  s << "non-physical state in cell " << bad;
+  if (const parallel::Distribution* d = residual_.distribution()) s << " of rank " << d->rank() << "'s piece";
+  s << " at (" << x.x() << ", " << x.y() << ", " << x.z() << "), " << what << " " << iteration << ", stage "
+    << stage + 1 << ": density " << q[bad][0] << ", pressure " << residual_.config().gas.pressure(q[bad]);
+  return s.str();
 }
 
 void RungeKutta4::set_moving_mesh(motion::AleGeometry* ale, StagePositions positions) {
@@ -181,12 +182,14 @@ void RungeKutta4::step(std::vector<flow::State>& q, const std::vector<double>& d
       r0_ = r_;  // after the fallbacks: the residual the stage actually used
       if (physical_) unsteady_residual_ = unsteady_norm();
     }
-    if (!bad.empty()) {
+    // A distributed run fails on every rank together, with the message of the first rank that found a cell.
+    std::string why = bad.empty() ? std::string() : failure(q, bad.front(), iteration, k, local_steps);
+    if (const parallel::Distribution* d = residual_.distribution()) why = d->first_text(why);
+    if (!why.empty()) {
       residual_.end_fallback_step();
-      const std::vector<flow::State> failed = q;
       q = q0_;                          // the last good level
       if (ale_) ale_->restore_start();  // and its mesh
-      fail(failed, bad.front(), iteration, k, local_steps);
+      throw NonPhysicalState(why, bad.empty() ? -1 : bad.front());
     }
   }
   residual_.end_fallback_step();

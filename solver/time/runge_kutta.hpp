@@ -104,8 +104,9 @@ class RungeKutta4 {
  private:
   // Cells of q outside the admissible set.
   std::vector<mesh::Index> bad_cells(const std::vector<flow::State>& q) const;
-  [[noreturn]] void fail(const std::vector<flow::State>& q, mesh::Index cell, long iteration, int stage,
-                         bool local_steps) const;
+  // What went wrong in `cell` of q (the message of NonPhysicalState).
+  std::string failure(const std::vector<flow::State>& q, mesh::Index cell, long iteration, int stage,
+                      bool local_steps) const;
   void update(std::vector<flow::State>& q, const std::vector<double>& dt, double alpha);
   double unsteady_norm() const;  // see unsteady_residual(), from r0_ and q0_
   // Cell c's stage update with stage step s = alpha dt_c, from q0_ and r_.
