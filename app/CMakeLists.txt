@@ -17,7 +17,7 @@ if(FREETRIM_MPI)
 else()
   set(FREETRIM_RANKS_CPP ranks_serial.cpp)
 endif()
-add_executable(freetrim main.cpp ${FREETRIM_RANKS_CPP} placement.cpp mesh_step.cpp adapt.cpp estimate.cpp pitch_derivatives.cpp run_case.cpp resume_check.cpp output_folder.cpp bench.cpp partition.cpp sweep.cpp study.cpp mesh_study.cpp variant_study.cpp report.cpp
+add_executable(freetrim main.cpp ${FREETRIM_RANKS_CPP} placement.cpp distributed_compare.cpp bench_distributed.cpp verify_distributed.cpp mesh_step.cpp adapt.cpp estimate.cpp pitch_derivatives.cpp run_case.cpp resume_check.cpp output_folder.cpp bench.cpp partition.cpp sweep.cpp study.cpp mesh_study.cpp variant_study.cpp report.cpp
                report/common.cpp report/run.cpp report/collections.cpp report/verify.cpp report/uncertainty.cpp report/bench_history.cpp ${FREETRIM_GLX_SHIM})
 # OSMesa first (docs/platform.md); ENABLE_EXPORTS lets the GLX shim interpose libGLEW's imports.
 target_link_libraries(freetrim PRIVATE ${OSMESA_LIBRARY} ft_viz ft_verify ft_cgal_mesher ft_mesh_files ft_geometry ft_parallel ft_core

@@ -20,6 +20,7 @@
 #include "adapt.hpp"
 #include "estimate.hpp"
 #include "bench.hpp"
+#include "bench_distributed.hpp"
 #include "partition.hpp"
 #include "mesh_step.hpp"
 #include "output_folder.hpp"
@@ -32,6 +33,7 @@
 #include "study.hpp"
 #include "sweep.hpp"
 #include "verification.hpp"
+#include "verify_distributed.hpp"
 
 namespace {
 
@@ -177,7 +179,9 @@ int cmd_run(const CaseArgs& a) {
 }
 
 int cmd_verify(const std::string& name, const ft::verify::Options& opt, bool json) {
-  const nlohmann::ordered_json result = ft::verify::run(name, opt);
+  // The distributed engine's check needs the ranks (app/ranks.hpp); the others run in one process.
+  const nlohmann::ordered_json result =
+      name == "distributed" ? ft::app::verify_distributed(opt) : ft::verify::run(name, opt);
   if (json) std::cout << result.dump() << "\n";
   return result["passed"].get<bool>() ? 0 : 1;
 }
@@ -261,7 +265,9 @@ int main(int argc, char** argv) {
   ft::verify::Options verify_opt;
   bool verify_json = false;
   auto* verify = app.add_subcommand("verify", "Run one verification and print its comparison");
-  verify->add_option("name", verify_name, "Verification")->required()->check(CLI::IsMember(ft::verify::names()));
+  std::vector<std::string> verify_names = ft::verify::names();
+  verify_names.push_back("distributed");  // (under mpirun: the ranks against one process)
+  verify->add_option("name", verify_name, "Verification")->required()->check(CLI::IsMember(verify_names));
   verify->add_option("--level", verify_opt.level, "Mesh level (default: the one the threshold refers to)")
       ->check(CLI::IsMember({"coarse", "medium", "fine"}));
   verify->add_option("--steps", verify_opt.steps, "Time steps or iterations (default: the verification's)");
@@ -366,6 +372,11 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_threads, "Measure on 1 .. N OpenMP threads")->check(CLI::Range(1, 64));
   bench->add_option("--repeats", bench_repeats, "Residual evaluations timed per thread count")
       ->check(CLI::Range(1, 100000));
+  long bench_iterations = 20;
+  bench
+      ->add_option("--iterations", bench_iterations,
+                   "Under mpirun: steady LU-SGS iterations timed in one process and on the ranks")
+      ->check(CLI::Range(1, 100000));
   bench->add_flag("--json", bench_json, "End stdout with one line of JSON: the figures");
 
   std::string partition_level = "fine", partition_markdown;
@@ -389,9 +400,14 @@ int main(int argc, char** argv) {
   const ft::app::Ranks& ranks = ft::app::ranks();
   if (ranks.distributed() && !(*run || *sweep || *verify || *bench)) {
     if (ranks.root())
-      std::cerr << "error: freetrim " << app.get_subcommands().front()->get_name()
-                << " runs in one process; on " << ranks.ranks
-                << " MPI ranks only run, sweep, verify and bench are distributed\n";
+      std::cerr << "error: freetrim " << app.get_subcommands().front()->get_name() << " runs in one process; on "
+                << ranks.ranks << " MPI ranks only run, sweep, verify and bench are distributed\n";
+    return 2;
+  }
+  if (ranks.distributed() && *verify && verify_name != "distributed") {
+    if (ranks.root())
+      std::cerr << "error: freetrim verify " << verify_name << " runs in one process; on " << ranks.ranks
+                << " MPI ranks only 'verify distributed' runs\n";
     return 2;
   }
   // An error on one rank of several stops every rank (another may wait for it in an exchange);
@@ -407,7 +423,9 @@ int main(int argc, char** argv) {
       const std::vector<double> alphas = ft::app::parse_alpha_range(sweep_alpha);
       const ft::io::Case c = load(sweep_args);
       const std::string dir = out_dir(sweep_args, c);
-      const auto step = ft::app::run_mesh_step(c, dir, true, prepare_folder(sweep_args, c));
+      ft::app::MeshStep step;  // (distributed: rank 0's, sent to the others)
+      if (ranks.root()) step = ft::app::run_mesh_step(c, dir, true, prepare_folder(sweep_args, c));
+      ft::app::broadcast_mesh(step.mesh, step.summary);
       const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir, sweep_impulsive, sweep_turn);
       if (sweep_args.json) std::cout << result.dump() << "\n";
       return 0;
@@ -436,6 +454,17 @@ int main(int argc, char** argv) {
     if (*partition) {
       const auto result = ft::app::run_partition(partition_level, partition_parts, partition_case, partition_markdown);
       if (partition_json) std::cout << result.dump() << "\n";
+      return 0;
+    }
+    if (*bench && ranks.distributed()) {
+      const auto result = ft::app::run_bench_distributed(bench_level, bench_repeats, bench_iterations, bench_case);
+      if (bench_json) std::cout << result.dump() << "\n";
+      // The ranks' residual must be the whole mesh's to rounding (rank 0 decides; the exit code
+      // is the job's).
+      if (ranks.root() && result.value("residual_matches", false) != true) {
+        std::cerr << "error: bench: the ranks' residual differs from the whole mesh's by more than 1e-13\n";
+        return session.failed(1);
+      }
       return 0;
     }
     if (*bench) {

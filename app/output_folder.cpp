@@ -39,8 +39,9 @@ bool is_output_name(const std::string& f) {
                                               "index.html"};
   if (std::find(names.begin(), names.end(), f) != names.end()) return true;
   // The series and the sweep's angles, the report's pictures, temporaries of atomic writes.
-  return starts_ends(f, "fields_", ".vtu") || starts_ends(f, "surface_", ".vtu") || starts_ends(f, "fields_", ".pvtu") ||
-         starts_ends(f, "surface_", ".pvtu") || starts_ends(f, "", ".png") || starts_ends(f, "", ".tmp");
+  return starts_ends(f, "fields_", ".vtu") || starts_ends(f, "surface_", ".vtu") ||
+         starts_ends(f, "fields_", ".pvtu") || starts_ends(f, "surface_", ".pvtu") || starts_ends(f, "", ".png") ||
+         starts_ends(f, "", ".tmp");
 }
 }  // namespace
 

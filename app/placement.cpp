@@ -73,8 +73,8 @@ std::string Placement::write_fields(const std::string& path, const mesh::TetMesh
 std::string Placement::write_surface(const std::string& path, const mesh::TetMesh& m,
                                      const std::vector<double>& boundary_pressure, const flow::FreeStream& fs) const {
   const mesh::Index cells = d_ ? piece_.n_owned : -1;
-  return write_pieces(path,
-                      [&](const std::string& file) { return io::write_body_surface(file, m, boundary_pressure, fs, cells); });
+  return write_pieces(
+      path, [&](const std::string& file) { return io::write_body_surface(file, m, boundary_pressure, fs, cells); });
 }
 
 }  // namespace ft::app

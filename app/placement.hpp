@@ -25,6 +25,7 @@ class Placement {
   // The cells computed here: the whole mesh, or the piece (owned cells first, then ghosts).
   const mesh::TetMesh& mesh() const { return d_ ? piece_.mesh : whole_; }
   parallel::Distribution* distribution() const { return d_.get(); }
+  const parallel::SubMesh& piece() const { return piece_; }  // (distributed: this rank's)
   bool root() const { return ranks().root(); }
   // What this process writes of a field: all cells, or the piece's owned ones.
   mesh::Index owned_cells() const { return d_ ? piece_.n_owned : whole_.n_cells(); }
@@ -45,8 +46,8 @@ class Placement {
   std::string write_fields(const std::string& path, const mesh::TetMesh& m, const std::vector<flow::State>& q,
                            const flow::FreeStream& fs, const std::vector<int32_t>* fallback_steps = nullptr,
                            const std::vector<double>* density_residual = nullptr) const;
-  std::string write_surface(const std::string& path, const mesh::TetMesh& m, const std::vector<double>& boundary_pressure,
-                            const flow::FreeStream& fs) const;
+  std::string write_surface(const std::string& path, const mesh::TetMesh& m,
+                            const std::vector<double>& boundary_pressure, const flow::FreeStream& fs) const;
   // f(mesh, q) on rank 0 with the whole mesh as `moved` has moved it and the whole state q (both
   // per cell of mesh()): for what needs the whole field (where the worst cell is, the shock).
   // Collective.

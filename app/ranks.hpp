@@ -38,6 +38,13 @@ const Ranks& ranks();
 // Whether any rank says yes; every rank gets the answer. Collective; in one process, `yes`.
 bool any_rank(bool yes);
 
+// Each rank's `mine` (the same length on all), one after the other on rank 0 (elsewhere empty).
+std::vector<double> gather_on_root(const std::vector<double>& mine);
+
+// Waits for every rank without spinning (MPI_Barrier polls a core, which would slow a rank that
+// works alone meanwhile: a benchmark's reference in one process). Collective.
+void quiet_barrier();
+
 // The mesh and its summary, from rank 0 to every rank (the others pass empty ones). Collective.
 void broadcast_mesh(mesh::TetMesh& m, nlohmann::ordered_json& summary);
 

@@ -1,6 +1,8 @@
 // ranks.hpp with MPI (FREETRIM_MPI).
 #include <mpi.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -60,6 +62,23 @@ bool any_rank(bool yes) {
   int mine = yes ? 1 : 0, any = 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   return any != 0;
+}
+
+std::vector<double> gather_on_root(const std::vector<double>& mine) {
+  if (!g_ranks.distributed()) return mine;
+  std::vector<double> all(g_ranks.root() ? mine.size() * size_t(g_ranks.ranks) : 0);
+  MPI_Gather(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), int(mine.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return all;
+}
+
+void quiet_barrier() {
+  if (!g_ranks.distributed()) return;
+  MPI_Request request;
+  MPI_Ibarrier(MPI_COMM_WORLD, &request);
+  for (int done = 0; !done;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (!done) usleep(2000);
+  }
 }
 
 void broadcast_mesh(mesh::TetMesh& m, nlohmann::ordered_json& summary) {

@@ -254,8 +254,8 @@ void run_motion(const io::Case& as_given, const Placement& place, flow::Residual
   // a run stopped on the way still has a valid series).
   std::vector<std::pair<double, std::string>> series;
   auto write_series = [&](long step, double t) {
-    const std::string file = place.write_fields(dir + "/fields_" + std::to_string(step) + ".vtu", m, q,
-                                                residual.config().free_stream);
+    const std::string file =
+        place.write_fields(dir + "/fields_" + std::to_string(step) + ".vtu", m, q, residual.config().free_stream);
     series.emplace_back(t, std::filesystem::path(file).filename().string());
     if (place.root()) io::write_pvd(dir + "/fields.pvd", series);
   };

@@ -11,6 +11,7 @@
 #include "io/vtu_fields.hpp"
 #include "motion/rigid_motion.hpp"
 #include "motion/spring_analogy.hpp"
+#include "placement.hpp"
 #include "run/static_trim.hpp"
 #include "run/steady.hpp"
 #include "run/unsteady.hpp"
@@ -61,7 +62,8 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
   double seconds = 0;
   long iterations = 0;
   bool all_converged = true;
-  std::ofstream csv(dir + "/sweep.csv");
+  std::ofstream csv;  // rank 0's (distributed, every rank has the same loads)
+  if (ranks().root()) csv.open(dir + "/sweep.csv");
   csv << "alpha_deg,ca,cn,cm,cl,cd,iterations,stopped_by,residual_drop_orders,seconds,"
          "first_order_cells,fallback_cell_steps,vacuum_fixes\n"
       << std::setprecision(12);
@@ -71,9 +73,11 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
     if (turn == "stream") ca.flow.alpha_deg = alpha;
     const mesh::TetMesh turned = turn == "stream" ? mesh::TetMesh{} : turned_mesh(c, m0, turn, theta);
     const mesh::TetMesh& m = turn == "stream" ? m0 : turned;
-    flow::Residual residual(m, run::flow_config_from_case(ca));
+    const Placement place(m);  // (distributed: this rank's piece, the same cells at every angle)
+    flow::Residual residual(place.mesh(), run::flow_config_from_case(ca));
+    residual.set_distribution(place.distribution());
     residual.set_body_rotation(motion::pitch_rotation(theta));  // (the body's axes, for the limiter)
-    if (q.empty() || impulsive) q.assign(size_t(m.n_cells()), residual.config().free_stream.state());
+    if (q.empty() || impulsive) q.assign(size_t(place.mesh().n_cells()), residual.config().free_stream.state());
     run::SteadyResult r;
     try {
       r = run::solve_steady(residual, q, ca);
@@ -90,8 +94,8 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
       tag << std::setprecision(6) << alpha;
       std::vector<double> p_wall;
       residual.boundary_pressure(q, p_wall);
-      io::write_body_surface(dir + "/surface_" + tag.str() + ".vtu", m, p_wall, residual.config().free_stream);
-      io::write_volume_fields(dir + "/fields_" + tag.str() + ".vtu", m, q, residual.config().free_stream);
+      place.write_surface(dir + "/surface_" + tag.str() + ".vtu", place.mesh(), p_wall, residual.config().free_stream);
+      place.write_fields(dir + "/fields_" + tag.str() + ".vtu", place.mesh(), q, residual.config().free_stream);
     }
     if (theta != 0.0) motion::to_turned_body_axes(r.loads, theta, residual.config().free_stream);  // as a free run
     all_converged = all_converged && r.stopped_by != "max_iterations";
@@ -137,8 +141,10 @@ nlohmann::ordered_json run_sweep(const io::Case& c, const mesh::TetMesh& m0, con
   out["all_converged"] = all_converged;
   out["iterations"] = iterations;
   out["seconds"] = seconds;
-  io::close_checked(csv, dir + "/sweep.csv");
-  io::write_file_atomic(dir + "/sweep_summary.json", out.dump(2) + "\n");
+  if (ranks().root()) {
+    io::close_checked(csv, dir + "/sweep.csv");
+    io::write_file_atomic(dir + "/sweep_summary.json", out.dump(2) + "\n");
+  }
   if (trims.empty())
     std::cout << "  no stable trim (Cm from + to -) in the range\n";
   else

@@ -179,8 +179,8 @@ constexpr const char* kByteOrder = "LittleEndian";
 
 void write_pvtu(const std::string& path, const std::vector<std::string>& pieces, const std::vector<CellArray>& arrays) {
   std::ostringstream out;
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\""
-      << kByteOrder << "\" header_type=\"UInt64\">\n"
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" byte_order=\"" << kByteOrder
+      << "\" header_type=\"UInt64\">\n"
       << "  <PUnstructuredGrid GhostLevel=\"0\">\n"
       << "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
       << "    </PPoints>\n    <PCellData>\n";

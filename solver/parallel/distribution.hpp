@@ -78,6 +78,9 @@ class Distribution {
   long global_nodes() const { return global_nodes_; }
   virtual int rank() const = 0;
   virtual int ranks() const = 0;
+  // Wall seconds spent in the exchanges and reductions so far: the messages and the waiting for
+  // the slower ranks (imbalance shows here).
+  virtual double communication_seconds() const = 0;
 
  protected:
   virtual void exchange_bytes(void* data, size_t element_bytes) = 0;

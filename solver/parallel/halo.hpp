@@ -28,9 +28,7 @@ class Halo : public Distribution {
   int rank() const override { return rank_; }
   int ranks() const override { return ranks_; }
   int neighbours() const { return int(cells_.links.size()); }
-  // Wall seconds spent in the exchanges and reductions so far: the messages and the waiting for
-  // the slower ranks (imbalance shows here).
-  double communication_seconds() const { return seconds_; }
+  double communication_seconds() const override { return seconds_; }
 
  private:
   struct Link {

@@ -1,0 +1,47 @@
+#include "distributed_compare.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "case_geometry.hpp"
+#include "ranks.hpp"
+#include "run/steady.hpp"
+#include "time/runge_kutta.hpp"
+
+namespace ft::app {
+
+mesh::TetMesh shared_mesh(const io::Case& c, const std::string& name) {
+  mesh::TetMesh m;
+  nlohmann::ordered_json unused;
+  if (ranks().root()) m = mesh::TetMesh::build(meshgen::generate_mesh(c), name);
+  broadcast_mesh(m, unused);
+  return m;
+}
+
+std::vector<flow::State> forming_shock_state(const mesh::TetMesh& m, const io::Case& c) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  flow::FlowConfig first = run::flow_config_from_case(c);
+  first.order = 1;
+  std::vector<flow::State> q(size_t(m.n_cells()), first.free_stream.state());
+  flow::Residual residual(m, first);
+  timestep::RungeKutta4 rk(residual);
+  std::vector<double> lambda(q.size()), dt(q.size());
+  for (long it = 0; it < 100; ++it) {
+    timestep::time_steps(residual, q, 0.8, true, lambda, dt);
+    rk.step(q, dt, it, true);
+  }
+  omp_set_num_threads(threads);
+  return q;
+}
+
+double relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b) {
+  double diff = 0, scale = 0;
+  for (size_t k = 0; k < a.size(); ++k)
+    for (int v = 0; v < 5; ++v) diff = std::max(diff, std::abs(b[k][v] - a[k][v])), scale = std::max(scale, std::abs(a[k][v]));
+  return diff / scale;
+}
+
+}  // namespace ft::app

@@ -1,0 +1,32 @@
+#pragma once
+// What the distributed benchmark and verification share: one mesh for every rank, a realistic
+// state to evaluate residuals on, and the comparison of the ranks' residual with the whole
+// mesh's.
+#include <vector>
+
+#include "flow/gas.hpp"
+#include "io/case_file.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "parallel/sub_mesh.hpp"
+
+namespace ft::app {
+
+// The case's mesh, made (or read from the mesh cache) by rank 0 and sent to the others. Collective.
+mesh::TetMesh shared_mesh(const io::Case& c, const std::string& name);
+
+// 100 first-order four-stage iterations from the free stream with the case's flow keys (the bow
+// shock forming), on the whole mesh in this process on one thread: the same bits on every rank.
+std::vector<flow::State> forming_shock_state(const mesh::TetMesh& m, const io::Case& c);
+
+// The whole mesh's values at the piece's cells (owned and ghosts).
+template <class T>
+std::vector<T> piece_values(const parallel::SubMesh& piece, const std::vector<T>& whole) {
+  std::vector<T> v(piece.global_cell.size());
+  for (size_t k = 0; k < v.size(); ++k) v[k] = whole[size_t(piece.global_cell[k])];
+  return v;
+}
+
+// max |b - a| over the cells and components, relative to max |a|.
+double relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b);
+
+}  // namespace ft::app
