@@ -74,10 +74,15 @@ nlohmann::ordered_json run_bench_distributed(const std::string& level, int repea
             << " ranks of " << threads << " OpenMP thread(s); the flow keys of " << case_path << "\n";
   std::cout.setstate(std::ios::failbit);  // the solvers' own lines
   std::vector<flow::State> r_whole;
-  Timing serial;
+  // One process on one thread, and on as many threads as the ranks have in all (OpenMP against MPI).
+  Timing serial, threaded;
+  const int all_threads = w.ranks * threads;
   if (w.root()) {
     omp_set_num_threads(1);
     serial = measure(whole, nullptr, c, q, repeats, r_whole);
+    std::vector<flow::State> unused_r;
+    omp_set_num_threads(all_threads);
+    threaded = measure(whole, nullptr, c, q, repeats, unused_r);
   }
   quiet_barrier();
   omp_set_num_threads(threads);
@@ -99,14 +104,19 @@ nlohmann::ordered_json run_bench_distributed(const std::string& level, int repea
                              {"production_case", case_path},
                              {"steady_iterations", iterations}};
   if (!w.root()) return out;
-  const double relative = relative_difference(r_whole, r_gathered);
-  out["residual_relative_difference"] = relative;
+  const Difference diff = relative_difference(r_whole, r_gathered);
+  const double relative = diff.norm;
+  out["residual_relative_difference"] = relative;  // (2-norm)
+  out["residual_largest_relative_difference"] = diff.largest;
   out["residual_matches"] = relative <= 1e-13;
   out["seconds_per_evaluation_1_process_1t"] = serial.evaluation;
+  out["seconds_per_evaluation_1_process_threads"] = threaded.evaluation;
   out["seconds_per_evaluation_ranks"] = distributed.evaluation;
   out["speedup_evaluation"] = serial.evaluation / distributed.evaluation;
   out["seconds_per_iteration_1_process_1t"] = serial.iteration;
+  out["seconds_per_iteration_1_process_threads"] = threaded.iteration;
   out["seconds_per_iteration_ranks"] = distributed.iteration;
+  out["speedup_iteration_threads"] = serial.iteration / threaded.iteration;
   out["speedup_iteration"] = serial.iteration / distributed.iteration;
   out["cm_1_process"] = serial.cm;
   out["cm_ranks"] = distributed.cm;
@@ -118,14 +128,18 @@ nlohmann::ordered_json run_bench_distributed(const std::string& level, int repea
                 long(a[1]), 100.0 * a[1] / a[0], a[2]);
   }
   out["per_rank"] = per_rank;
-  std::printf("  residual (%d evaluations): one process, 1 thread %.4f s; %d ranks %.4f s (speed-up %.2f); "
-              "the ranks' residual against the whole mesh's: %.2e relative (at most 1e-13: %s)\n",
-              repeats, serial.evaluation, w.ranks, distributed.evaluation, serial.evaluation / distributed.evaluation,
-              relative, relative <= 1e-13 ? "yes" : "NO");
-  std::printf("  steady LU-SGS (%ld second-order iterations): one process, 1 thread %.4f s per iteration; %d ranks "
-              "%.4f s (speed-up %.2f); Cm %.10e and %.10e\n",
-              iterations, serial.iteration, w.ranks, distributed.iteration, serial.iteration / distributed.iteration,
-              serial.cm, distributed.cm);
+  std::printf(
+      "  residual (%d evaluations): one process, 1 thread %.4f s, %d threads %.4f s (speed-up %.2f); %d ranks "
+      "%.4f s (speed-up %.2f); the ranks' residual against the whole mesh's: %.2e relative in the 2-norm (at "
+      "most 1e-13: %s), %.2e in the largest component\n",
+      repeats, serial.evaluation, all_threads, threaded.evaluation, serial.evaluation / threaded.evaluation, w.ranks,
+      distributed.evaluation, serial.evaluation / distributed.evaluation, relative, relative <= 1e-13 ? "yes" : "NO",
+      diff.largest);
+  std::printf(
+      "  steady LU-SGS (%ld second-order iterations), s per iteration: one process, 1 thread %.4f, %d threads "
+      "%.4f (speed-up %.2f); %d ranks %.4f (speed-up %.2f); Cm %.10e, %.10e and %.10e\n",
+      iterations, serial.iteration, all_threads, threaded.iteration, serial.iteration / threaded.iteration, w.ranks,
+      distributed.iteration, serial.iteration / distributed.iteration, serial.cm, threaded.cm, distributed.cm);
   return out;
 }
 

@@ -37,11 +37,15 @@ std::vector<flow::State> forming_shock_state(const mesh::TetMesh& m, const io::C
   return q;
 }
 
-double relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b) {
-  double diff = 0, scale = 0;
+Difference relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b) {
+  double diff = 0, scale = 0, diff2 = 0, scale2 = 0;
   for (size_t k = 0; k < a.size(); ++k)
-    for (int v = 0; v < 5; ++v) diff = std::max(diff, std::abs(b[k][v] - a[k][v])), scale = std::max(scale, std::abs(a[k][v]));
-  return diff / scale;
+    for (int v = 0; v < 5; ++v) {
+      const double d = b[k][v] - a[k][v];
+      diff = std::max(diff, std::abs(d)), scale = std::max(scale, std::abs(a[k][v]));
+      diff2 += d * d, scale2 += a[k][v] * a[k][v];
+    }
+  return {std::sqrt(diff2 / scale2), diff / scale};
 }
 
 }  // namespace ft::app

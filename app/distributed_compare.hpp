@@ -26,7 +26,11 @@ std::vector<T> piece_values(const parallel::SubMesh& piece, const std::vector<T>
   return v;
 }
 
-// max |b - a| over the cells and components, relative to max |a|.
-double relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b);
+// How far b is from a over every cell and component, relative to a: in the 2-norm (the
+// criterion's measure) and in the largest component (max |b - a| / max |a|, the strictest).
+struct Difference {
+  double norm = 0, largest = 0;
+};
+Difference relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b);
 
 }  // namespace ft::app

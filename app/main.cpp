@@ -462,7 +462,8 @@ int main(int argc, char** argv) {
       // The ranks' residual must be the whole mesh's to rounding (rank 0 decides; the exit code
       // is the job's).
       if (ranks.root() && result.value("residual_matches", false) != true) {
-        std::cerr << "error: bench: the ranks' residual differs from the whole mesh's by more than 1e-13\n";
+        std::cerr << "error: bench: the ranks' residual differs from the whole mesh's by more than 1e-13 (relative, "
+                     "2-norm)\n";
         return session.failed(1);
       }
       return 0;

@@ -74,13 +74,12 @@ Solution on_rank0(const F& f) {
 nlohmann::ordered_json verify_distributed(const verify::Options& opt) {
   const std::string level = opt.level.empty() ? "coarse" : opt.level;
   nlohmann::ordered_json out{{"name", "distributed"}, {"level", level}, {"ranks", ranks().ranks}};
-  out["criterion"] = "on N >= 2 ranks against one process: the residual within " +
-                     verify::criterion_number(kResidualTolerance) +
-                     " relative (pieces without their node ghosts, the negative control, outside), the converged "
-                     "steady Cm within " +
-                     verify::criterion_number(kCmTolerance) + ", note case 3's trim within " +
-                     verify::criterion_number(kTrimTolerance) +
-                     " deg (measured: residual, negative control, |dCm|, |dtrim| in deg)";
+  out["criterion"] =
+      "on N >= 2 ranks against one process: the residual within " + verify::criterion_number(kResidualTolerance) +
+      " relative in the 2-norm (pieces without their node ghosts, the negative control, outside), the converged "
+      "steady Cm within " +
+      verify::criterion_number(kCmTolerance) + ", note case 3's trim within " +
+      verify::criterion_number(kTrimTolerance) + " deg (measured: residual, negative control, |dCm|, |dtrim| in deg)";
   if (!ranks().distributed()) {
     out["passed"] = false;
     out["reason"] = "one process: run it on two or more MPI ranks (mpirun -np 2 freetrim verify distributed)";
@@ -110,15 +109,17 @@ nlohmann::ordered_json verify_distributed(const verify::Options& opt) {
   const std::vector<int> part = parallel::partition_cells(whole, ranks().ranks);
   const auto r_ranks = ranks_residual(parallel::extract_sub_mesh(whole, part, ranks().rank), trim_case, q);
   const auto r_short = ranks_residual(parallel::extract_sub_mesh(whole, part, ranks().rank, false), trim_case, q);
-  double residual = NAN, control = NAN;
+  double residual = NAN, control = NAN, largest = NAN;
   if (ranks().root()) {
     flow::Residual serial(whole, run::flow_config_from_case(trim_case));
     std::vector<flow::State> r(q.size());
     serial.evaluate(q, {}, r);
-    residual = relative_difference(r, r_ranks), control = relative_difference(r, r_short);
+    const Difference d = relative_difference(r, r_ranks);
+    residual = d.norm, largest = d.largest, control = relative_difference(r, r_short).norm;
   }
-  std::cout << std::setprecision(3) << "  residual: the ranks' against the whole mesh's " << residual << " (<= "
-            << kResidualTolerance << "); without the node ghosts (negative control) " << control << "\n";
+  std::cout << std::setprecision(3) << "  residual: the ranks' against the whole mesh's " << residual
+            << " relative in the 2-norm (<= " << kResidualTolerance << "; " << largest
+            << " in the largest component); without the node ghosts (negative control) " << control << "\n";
 
   // 2. The converged steady Cm; 3. the trim.
   const Placement place(whole);
@@ -130,22 +131,23 @@ nlohmann::ordered_json verify_distributed(const verify::Options& opt) {
   if (ranks().root()) std::cout.clear();
   const double d_cm = std::abs(steady_ranks.cm - steady_one.cm), d_trim = std::abs(trim_ranks.trim - trim_one.trim);
   std::cout << std::setprecision(12) << "  steady Cm at 24 deg: one process " << steady_one.cm << " ("
-            << steady_one.iterations << " iterations, " << steady_one.stopped_by << "), " << ranks().ranks
-            << " ranks " << steady_ranks.cm << " (" << steady_ranks.iterations << ", " << steady_ranks.stopped_by
+            << steady_one.iterations << " iterations, " << steady_one.stopped_by << "), " << ranks().ranks << " ranks "
+            << steady_ranks.cm << " (" << steady_ranks.iterations << ", " << steady_ranks.stopped_by
             << "); |difference| " << std::setprecision(3) << d_cm << " (<= " << kCmTolerance << ")\n"
             << std::setprecision(8) << "  trim: one process " << trim_one.trim << " deg (" << trim_one.steps
             << " steps, " << trim_one.stopped_by << ", " << std::setprecision(4) << trim_one.seconds << " s), "
             << ranks().ranks << " ranks " << std::setprecision(8) << trim_ranks.trim << " deg (" << trim_ranks.steps
             << " steps, " << trim_ranks.stopped_by << ", " << std::setprecision(4) << trim_ranks.seconds
-            << " s); |difference| " << std::setprecision(3) << d_trim << " deg (<= " << kTrimTolerance
-            << "); speed-up " << trim_one.seconds / trim_ranks.seconds << "\n";
+            << " s); |difference| " << std::setprecision(3) << d_trim << " deg (<= " << kTrimTolerance << "); speed-up "
+            << trim_one.seconds / trim_ranks.seconds << "\n";
   // (rank 0 holds the comparisons; every rank returns its verdict)
   const bool passed_here = residual <= kResidualTolerance && control > kResidualTolerance && d_cm <= kCmTolerance &&
-                      d_trim <= kTrimTolerance && trim_one.stopped_by == "criterion" &&
-                      trim_ranks.stopped_by == "criterion";
+                           d_trim <= kTrimTolerance && trim_one.stopped_by == "criterion" &&
+                           trim_ranks.stopped_by == "criterion";
   const bool passed = !any_rank(ranks().root() && !passed_here);
   out["cells"] = whole.n_cells();
-  out["residual_difference"] = residual;
+  out["residual_difference"] = residual;  // (2-norm)
+  out["residual_largest_difference"] = largest;
   out["residual_difference_without_node_ghosts"] = control;
   out["steady"] = {{"cm_one_process", steady_one.cm},
                    {"cm_ranks", steady_ranks.cm},

@@ -86,7 +86,7 @@ if(FREETRIM_RENDERING)
                  ${CMAKE_SOURCE_DIR}/app/report/common.cpp ${CMAKE_SOURCE_DIR}/app/report/uncertainty.cpp
                  ${CMAKE_SOURCE_DIR}/app/report/bench_history.cpp ${FREETRIM_GLX_SHIM})
   target_include_directories(viz_tests PRIVATE ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_core ft_build_info GTest::gtest_main)
+  target_link_libraries(viz_tests PRIVATE ${OSMESA_LIBRARY} ft_viz ft_mesh_files ft_parallel ft_core ft_build_info GTest::gtest_main)
   set_target_properties(viz_tests PROPERTIES ENABLE_EXPORTS ON)
   gtest_discover_tests(viz_tests PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
@@ -114,14 +114,17 @@ if(FREETRIM_MPI)
                        "${FREETRIM_TEST_ENV};OMPI_MCA_btl_vader_single_copy_mechanism=none")
   set_tests_properties(mpi_1_rank PROPERTIES ENVIRONMENT
                        "${FREETRIM_TEST_ENV};OMPI_MCA_btl_vader_single_copy_mechanism=none")
+  # The freetrim command under mpirun (tests/mpi_run_test.sh): pieces, resume, errors, report, bench.
+  if(FREETRIM_RENDERING)
+    add_test(NAME mpi_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_test.sh $<TARGET_FILE:freetrim>
+                                  ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(mpi_run PROPERTIES PROCESSORS 2 COST 100 ENVIRONMENT "${FREETRIM_TEST_ENV}")
+  endif()
 endif()
-# Strong scaling 1 -> N ranks on capsule meshes (benchmarks, not tests): the steady iteration,
-# mpiexec -n 2 build/bin/scaling_bench medium 20.
+# The note's method to trim on 1 process and on N ranks (a benchmark, not a test):
+# mpiexec --bind-to none -n 2 build/bin/trim_bench. (The steady iteration's and the residual's
+# scaling: mpiexec -n 2 build/bin/freetrim bench.)
 if(FREETRIM_MPI)
-  add_executable(scaling_bench mpi/scaling_bench.cpp)
-  target_link_libraries(scaling_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
-  target_compile_definitions(scaling_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
-  # The note's method to trim on 1 process and on N ranks: mpiexec --bind-to none -n 2 build/bin/trim_bench.
   add_executable(trim_bench mpi/trim_bench.cpp)
   target_link_libraries(trim_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
   target_compile_definitions(trim_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")

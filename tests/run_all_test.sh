@@ -27,6 +27,15 @@ echo "{\"name\": \"\$1-\$2\", \"passed\": true}"
 exit 0
 EOF
 chmod +x "$mock"
+# and for mpiexec: the step's command after "-n N", in one process
+cat >"$work/mpiexec" <<'EOF'
+#!/usr/bin/env bash
+while [ "$#" -gt 0 ] && [ "$1" != -n ]; do shift; done
+shift 2
+exec "$@"
+EOF
+chmod +x "$work/mpiexec"
+export FREETRIM_MPIEXEC="$work/mpiexec"
 fail() { echo "FAILED: $*" >&2; exit 1; }
 steps_run() { grep -c -E '^(verify|bench|sweep|study|adapt) ' "$calls" || true; }
 call() { : >"$calls"; "$src/verify/run_all.sh" "$mock" "$out" "$@" >"$work/run.log" 2>&1 || fail "run_all.sh $* exited $? (see below)"$'\n'"$(tail -20 "$work/run.log")"; }
@@ -85,7 +94,9 @@ awk '/^begin bench/ {b = NR} /^end bench/ {e = NR} END {exit !(e == b + 1)}' "$w
 grep '^begin verify' "$work/order.log" | grep -v -q 'threads=1$' && fail "a step beside another had more than one thread"
 recorded=$(python3 -c "import json; print(' '.join(s['name'] for s in json.load(open('$out/profile.json'))['steps']))")
 # (the quick profile's steps are the script's last ones)
-listed=$(grep -oE '^  step [a-z0-9_]+' "$src/verify/run_all.sh" | awk '{print $2}' | tail -n "$(echo $recorded | wc -w)" | xargs)
+# (distributed_step: the step distributed where an MPI launcher is)
+listed=$(grep -oE '^  (step [a-z0-9_]+|distributed_step)' "$src/verify/run_all.sh" | sed 's/^  distributed_step/  step distributed/' |
+  awk '{print $2}' | tail -n "$(echo $recorded | wc -w)" | xargs)
 [ "$listed" = "$recorded" ] || fail "profile.json's steps ($recorded) are not in the script's order ($listed)"
 echo "quick: two steps at a time on one thread each, bench alone, listed in order"
 

@@ -7,9 +7,12 @@
 #include <filesystem>
 #include <set>
 
+#include <vtkCellData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridReader.h>
 
 #include "animation.hpp"
 #include "charts.hpp"
@@ -17,6 +20,8 @@
 #include "io/mesh_files.hpp"
 #include "io/vtu_fields.hpp"
 #include "mesh/box_mesh.hpp"
+#include "parallel/partition.hpp"
+#include "parallel/sub_mesh.hpp"
 #include "scenes.hpp"
 #include "scratch_folder.hpp"
 
@@ -57,6 +62,28 @@ Picture look(const std::string& png) {
 fs::path scratch() {
   static const ft::test::ScratchFolder scratch("viz");
   return scratch.path();
+}
+
+// The pixels of a PNG that differ between two pictures of the same size.
+long differing_pixels(const std::string& a, const std::string& b) {
+  vtkNew<vtkPNGReader> ra, rb;
+  ra->SetFileName(a.c_str());
+  rb->SetFileName(b.c_str());
+  ra->Update();
+  rb->Update();
+  vtkImageData *ia = ra->GetOutput(), *ib = rb->GetOutput();
+  int da[3], db[3];
+  ia->GetDimensions(da);
+  ib->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1]) return -1;
+  long n = 0;
+  for (int y = 0; y < da[1]; ++y)
+    for (int x = 0; x < da[0]; ++x) {
+      auto* pa = static_cast<unsigned char*>(ia->GetScalarPointer(x, y, 0));
+      auto* pb = static_cast<unsigned char*>(ib->GetScalarPointer(x, y, 0));
+      n += pa[0] != pb[0] || pa[1] != pb[1] || pa[2] != pb[2];
+    }
+  return n;
 }
 
 // A small box mesh whose x = 0 face is the "body", with fields, written as run outputs.
@@ -137,6 +164,50 @@ TEST(Viz, SurfaceGridAndFieldsAreDrawn) {
   }
   // The field pictures keep white margins for the title and the scale bar (dark text on white).
   EXPECT_GT(look((d / "cp.png").string()).background_fraction, 0.1);
+}
+
+// A distributed run's fields: each rank's owned cells in a piece, the .pvtu over them. Read as one
+// grid it has every cell once, and its picture is the whole file's (the points the pieces share
+// are merged, so no face between pieces shows as a surface).
+TEST(Viz, PiecesOfADistributedRunAreDrawnAsTheWholeField) {
+  const fs::path d = scratch() / "pieces";
+  fs::create_directories(d / "pieces");
+  write_box_run(d);
+  mesh::BoxMeshSpec s;
+  s.nx = s.ny = s.nz = 6;
+  s.lo = {-0.5, -0.5, -0.5};
+  s.hi = {0.5, 0.5, 0.5};
+  s.tag = [](const mesh::Vec3& c) { return c.x() < -0.5 + 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
+  const mesh::TetMesh m = mesh::TetMesh::build(mesh::box_mesh(s), "box");
+  flow::FreeStream fs{4.0, 15.0, ReferenceVelocity::FreeStream, flow::Gas{}};
+  const std::vector<int> part = parallel::partition_cells(m, 3);
+  std::vector<std::string> files;
+  std::vector<io::CellArray> arrays;
+  for (int p = 0; p < 3; ++p) {
+    const parallel::SubMesh piece = parallel::extract_sub_mesh(m, part, p);
+    std::vector<flow::State> q(size_t(piece.mesh.n_cells()));
+    for (mesh::Index c = 0; c < piece.mesh.n_cells(); ++c) {
+      const double x = piece.mesh.cell_centroid[c].x();
+      q[c] = flow::Gas{}.conserved({1.0 + 2.0 * (0.5 - x), fs.velocity(), fs.pressure() * (1.0 + 20.0 * (0.5 - x))});
+    }
+    files.push_back("pieces/fields_" + std::to_string(p) + ".vtu");
+    arrays = io::write_volume_fields((d / files.back()).string(), piece.mesh, q, fs, nullptr, nullptr, piece.n_owned);
+  }
+  io::write_pvtu((d / "fields.pvtu").string(), files, arrays);
+  vtkNew<vtkXMLPUnstructuredGridReader> r;
+  r->SetFileName((d / "fields.pvtu").c_str());
+  r->Update();
+  ASSERT_NE(r->GetOutput(), nullptr);
+  EXPECT_EQ(r->GetOutput()->GetNumberOfCells(), m.n_cells());
+  EXPECT_NE(r->GetOutput()->GetCellData()->GetArray("cp"), nullptr);
+  viz::FieldView cp = box_view("cp");
+  cp.lo = -0.2;
+  cp.hi = 1.8;
+  viz::render_field((d / "fields.vtu").string(), cp, (d / "whole.png").string());
+  viz::render_field((d / "fields.pvtu").string(), cp, (d / "pieces.png").string());
+  const long differ = differing_pixels((d / "whole.png").string(), (d / "pieces.png").string());
+  EXPECT_GE(differ, 0);
+  EXPECT_LT(differ, 500 * 400 / 1000) << differ << " pixels differ";
 }
 
 TEST(Viz, MissingInputIsAClearError) {

@@ -37,6 +37,7 @@ WHAT = {
     "consistency": "free-oscillation trim against the rigid-mesh free run and the static sweep",
     "frame_invariance": "one steady flow with the stream turned and with the mesh turned: the same to round-off",
     "uniqueness": "one steady flow at an angle near trim from four starts (free stream, 2 deg either side, a free run)",
+    "distributed": "two MPI ranks against one process: the residual, a converged steady Cm and note case 3's trim",
     "trim_solver": "the trim solver's angle against the static trim of three steady angles around it, and its cost",
     "trim_solver_medium": "the trim solver against three steady angles, and its cost (medium)",
     "pitch_damping": "the pitch-damping sum from free and forced oscillations at reduced frequencies 0.02-0.2",

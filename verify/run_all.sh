@@ -40,10 +40,19 @@ t_start=$(date +%s%N)
 # command_text FREETRIM ARGS...: the step's command as a user types it (freetrim for the binary's
 # path, paths inside the repository relative to it), for profile.json and docs/verification.md.
 command_text() {
-  local words=(freetrim) a
-  shift
-  for a in "$@"; do words+=("${a#"$src"/}"); done
+  local words=() a
+  for a in "$@"; do if [ "$a" = "$exe" ]; then words+=(freetrim); else words+=("${a#"$src"/}"); fi; done
   printf '%s' "${words[*]}"
+}
+# The distributed check runs on two MPI ranks of one thread each (tests/mpi_run_test.sh's options)
+# through $FREETRIM_MPIEXEC (default mpiexec, Open MPI's options); a machine without it (a build
+# without MPI) skips it.
+launcher=${FREETRIM_MPIEXEC:-mpiexec}
+mpi=(env OMP_NUM_THREADS=1 OMPI_MCA_btl_vader_single_copy_mechanism=none "$launcher" --allow-run-as-root
+     --oversubscribe --bind-to none -n 2)
+distributed_step() {
+  if command -v "$launcher" >/dev/null; then step distributed "${mpi[@]}" "$exe" verify distributed --json
+  else echo "== distributed: skipped (no $launcher: a build without MPI)"; fi
 }
 # ms_to_seconds MS: milliseconds as seconds with three decimals (the records' and profile.json's form)
 ms_to_seconds() { printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)); }
@@ -59,7 +68,7 @@ ms_to_seconds() { printf '%d.%03d' $(($1 / 1000)) $(($1 % 1000)); }
 # it measures speed) waits for the others and runs by itself on every core.
 scratch=$(mktemp -d); trap 'rm -rf "$scratch"' EXIT
 jobs_max=1; [ "$profile" = quick ] && jobs_max=2
-alone=" bench "
+alone=" bench distributed "
 kept=(); names=()
 run_step() {  # NAME KEY COMMAND...: the step itself (in the foreground or a background job)
   local name=$1 key=$2; shift 2
@@ -114,7 +123,7 @@ step() {
 if [ "$profile" = full ]; then
   description="The thresholds' levels: MMS on four cube meshes, cones on coarse/medium/fine, the sphere, \
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
-meshes (on the fine one also with Steger-Warming's flux), frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), free against forced pitch damping at four reduced frequencies (coarse), steady flows to 10 orders from 15 to 30 deg \
+meshes (on the fine one also with Steger-Warming's flux), frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), the distributed solver on two MPI ranks against one process (coarse), free against forced pitch damping at four reduced frequencies (coarse), steady flows to 10 orders from 15 to 30 deg \
 (coarse and medium), the five note cases, the note's method as written (case 3 on the medium mesh, the five cases on the coarse one, with and without the positivity fallback) and the ablation from it, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
 shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, a mesh adapted to the first level's flows against the finest level's trim, the static trim under eight discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
@@ -124,6 +133,7 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   step cone20            "$exe" verify cone20 --json
   step sphere            "$exe" verify sphere --json
   step bench             "$exe" bench --json
+  distributed_step
   step robustness        "$exe" sweep cases/capsule_medium.json --alpha 0:5:40 --impulsive --json --out "$out/robustness"
   step freestream_moving "$exe" verify freestream-moving --json
   step gcl               "$exe" verify gcl --level coarse --json
@@ -177,11 +187,12 @@ else
   description="Coarse meshes and short runs: MMS on the coarse cube sequence, the cones on the coarse mesh \
 (3 % bound), the robustness check at 40 deg, the hardest start (at 0 deg the coarse mesh's flow does not settle), moving-mesh checks over 100 steps (their GCL residual is \
 the gcl check's), temporal order from three step sizes, the five note cases and three initial angles for 6 \
-time steps each from a 200-iteration start, frame invariance and uniqueness at 24 deg, the trim solver against three steady angles (no free-oscillation trims: those, the \
+time steps each from a 200-iteration start, the distributed solver on two MPI ranks against one process (coarse, note case 3 to trim), frame invariance and uniqueness at 24 deg, the trim solver against three steady angles (no free-oscillation trims: those, the \
 sphere, the consistency check and the mesh study are in the full profile)."
   # Longest first (uniqueness and frame_invariance: serial LU-SGS solves to 10 orders), so that
   # the two at a time end together; bench alone, first.
   step bench             "$exe" bench --level coarse --repeats 2 --json
+  distributed_step
   step uniqueness        "$exe" verify uniqueness --json
   step frame_invariance  "$exe" verify frame-invariance --json
   step trim_solver       "$exe" verify trim-solver --json
