@@ -218,7 +218,7 @@ int cmd_schema(bool json, bool note) {
 
 int main(int argc, char** argv) {
   // Under mpirun: MPI, this process's rank, and stdout from rank 0 only (ranks.hpp).
-  ft::app::RanksSession session(&argc, &argv);
+  ft::app::RankScope ranks_scope(&argc, &argv);
   std::cout.setf(std::ios::unitbuf);  // progress lines appear as they are written, also in logs
   // The mesh cache: a folder where each mesh is made once (make verify sets one for each call).
   if (const char* cache = std::getenv("FREETRIM_MESH_CACHE"); cache != nullptr) ft::meshgen::set_mesh_cache(cache);
@@ -464,7 +464,7 @@ int main(int argc, char** argv) {
       if (ranks.root() && result.value("residual_matches", false) != true) {
         std::cerr << "error: bench: the ranks' residual differs from the whole mesh's by more than 1e-13 (relative, "
                      "2-norm)\n";
-        return session.failed(1);
+        return ranks_scope.failed(1);
       }
       return 0;
     }
@@ -481,26 +481,26 @@ int main(int argc, char** argv) {
     }
   } catch (const ft::io::CaseError& e) {
     std::cerr << where + "error: " + e.what() + "\n";
-    return session.failed(2);
+    return ranks_scope.failed(2);
   } catch (const ft::mesh::MeshError& e) {
     std::cerr << where + "error: " + e.what() + "\n";
-    return session.failed(2);
+    return ranks_scope.failed(2);
   } catch (const ft::io::CheckpointError& e) {  // read before anything is written: a bad input
     std::cerr << where + "error: " + e.what() + "\n";
-    return session.failed(2);
+    return ranks_scope.failed(2);
   } catch (const ft::app::FolderError& e) {
     std::cerr << where + "error: " + e.what() + "\n";
-    return session.failed(2);
+    return ranks_scope.failed(2);
   } catch (const std::bad_alloc&) {
     std::cerr << where + "error: out of memory (an input asks for more than this machine has)\n";
-    return session.failed(1);
+    return ranks_scope.failed(1);
   } catch (const nlohmann::json::exception& e) {
     // Inputs are checked where they are read (naming the file and the key); this is a bug's net.
     std::cerr << where + "error: unexpected JSON value: " + ft::io::cut(e.what(), 200) + "\n";
-    return session.failed(1);
+    return ranks_scope.failed(1);
   } catch (const std::exception& e) {
     std::cerr << where + "error: " + ft::io::cut(e.what(), 2000) + "\n";
-    return session.failed(1);
+    return ranks_scope.failed(1);
   }
   return 0;
 }

@@ -21,18 +21,18 @@ struct Ranks {
 
 // From MPI's start until its end: the ranks. Only rank 0 prints to stdout (the others' solver
 // lines would repeat it). The end, at destruction, waits for every rank.
-class RanksSession {
+class RankScope {
  public:
-  RanksSession(int* argc, char*** argv);
-  ~RanksSession();
-  RanksSession(const RanksSession&) = delete;
-  RanksSession& operator=(const RanksSession&) = delete;
+  RankScope(int* argc, char*** argv);
+  ~RankScope();
+  RankScope(const RankScope&) = delete;
+  RankScope& operator=(const RankScope&) = delete;
   // The exit code of a command that failed with `code`: one rank's error stops them all (the
   // others may be waiting for it in an exchange), through MPI_Abort, which does not return.
   int failed(int code);
 };
 
-// Set by RanksSession (rank 0 of 1 before and without it).
+// Set by RankScope (rank 0 of 1 before and without it).
 const Ranks& ranks();
 
 // Whether any rank says yes; every rank gets the answer. Collective; in one process, `yes`.

@@ -32,7 +32,7 @@ void broadcast(std::vector<T>& v, MPI_Datatype type, int per_element) {
 }
 }  // namespace
 
-RanksSession::RanksSession(int* argc, char*** argv) {
+RankScope::RankScope(int* argc, char*** argv) {
   if (!launched_by_mpi()) return;
   int provided = 0;
   // OpenMP threads run inside a rank, but only its main thread calls MPI.
@@ -43,11 +43,11 @@ RanksSession::RanksSession(int* argc, char*** argv) {
   if (!g_ranks.root()) std::cout.setstate(std::ios::failbit);
 }
 
-RanksSession::~RanksSession() {
+RankScope::~RankScope() {
   if (g_started) MPI_Finalize();
 }
 
-int RanksSession::failed(int code) {
+int RankScope::failed(int code) {
   if (g_ranks.distributed()) {
     std::cerr << std::flush;
     MPI_Abort(MPI_COMM_WORLD, code);

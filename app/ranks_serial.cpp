@@ -9,9 +9,9 @@ namespace {
 const Ranks g_ranks;
 }
 
-RanksSession::RanksSession(int*, char***) {}
-RanksSession::~RanksSession() = default;
-int RanksSession::failed(int code) { return code; }
+RankScope::RankScope(int*, char***) {}
+RankScope::~RankScope() = default;
+int RankScope::failed(int code) { return code; }
 const Ranks& ranks() { return g_ranks; }
 bool any_rank(bool yes) { return yes; }
 std::vector<double> gather_on_root(const std::vector<double>& mine) { return mine; }
