@@ -3,11 +3,14 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "case_geometry.hpp"
 #include "ranks.hpp"
+#include "base/seconds_since.hpp"
 #include "run/steady.hpp"
+#include "run/unsteady.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace ft::app {
@@ -46,6 +49,24 @@ Difference relative_difference(const std::vector<flow::State>& a, const std::vec
       diff2 += d * d, scale2 += a[k][v] * a[k][v];
     }
   return {std::sqrt(diff2 / scale2), diff / scale};
+}
+
+CaseSolution solve_case(const mesh::TetMesh& m0, parallel::Distribution* d, const io::Case& c, bool motion) {
+  const auto t0 = std::chrono::steady_clock::now();
+  mesh::TetMesh m = m0;
+  flow::Residual residual(m, run::flow_config_from_case(c));
+  residual.set_distribution(d);
+  std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
+  CaseSolution s;
+  const run::SteadyResult r = run::solve_steady(residual, q, c);
+  s.cm = r.loads.cm, s.iterations = r.iterations, s.stopped_by = r.stopped_by, s.steady_seconds = r.seconds;
+  if (motion) {
+    const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, {});
+    s.alpha_deg = u.alpha_deg, s.band_mean_deg = u.band_mean_deg, s.steps = u.steps, s.stopped_by = u.stopped_by;
+    s.flow_seconds = u.flow_seconds, s.motion_seconds = u.motion_seconds;
+  }
+  s.seconds = base::seconds_since(t0);
+  return s;
 }
 
 }  // namespace ft::app

@@ -2,11 +2,14 @@
 // What the distributed benchmark and verification share: one mesh for every rank, a realistic
 // state to evaluate residuals on, and the comparison of the ranks' residual with the whole
 // mesh's.
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "flow/gas.hpp"
 #include "io/case_file.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/distribution.hpp"
 #include "parallel/sub_mesh.hpp"
 
 namespace ft::app {
@@ -32,5 +35,17 @@ struct Difference {
   double norm = 0, largest = 0;
 };
 Difference relative_difference(const std::vector<flow::State>& a, const std::vector<flow::State>& b);
+
+// A case's steady solution and, with `motion`, its free oscillation from it, on a copy of m (the
+// motion moves it), distributed by d or (null) in one process.
+struct CaseSolution {
+  double cm = NAN;             // the steady solution's
+  double alpha_deg = NAN;      // the motion's last angle
+  double band_mean_deg = NAN;  // the motion's settling band's mean: the trim
+  double seconds = 0, steady_seconds = 0, flow_seconds = 0, motion_seconds = 0;
+  long iterations = 0, steps = 0;
+  std::string stopped_by;  // the steady solve's, or the motion's
+};
+CaseSolution solve_case(const mesh::TetMesh& m, parallel::Distribution* d, const io::Case& c, bool motion);
 
 }  // namespace ft::app

@@ -2,18 +2,15 @@
 
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 
-#include "base/seconds_since.hpp"
 #include "distributed_compare.hpp"
 #include "parallel/partition.hpp"
 #include "placement.hpp"
 #include "ranks.hpp"
 #include "run/steady.hpp"
-#include "run/unsteady.hpp"
 
 namespace ft::app {
 
@@ -32,34 +29,10 @@ std::vector<flow::State> ranks_residual(const parallel::SubMesh& piece, const io
   return d->gather_owned(r);
 }
 
-struct Solution {
-  double cm = NAN, trim = NAN, seconds = 0;
-  long iterations = 0, steps = 0;
-  std::string stopped_by;
-};
-
-// The steady solution (and, with `motion`, the free oscillation from it) on m, with d or in one process.
-Solution solve(const mesh::TetMesh& m0, parallel::Distribution* d, const io::Case& c, bool motion) {
-  const auto t0 = std::chrono::steady_clock::now();
-  mesh::TetMesh m = m0;
-  flow::Residual residual(m, run::flow_config_from_case(c));
-  residual.set_distribution(d);
-  std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
-  Solution s;
-  const run::SteadyResult r = run::solve_steady(residual, q, c);
-  s.cm = r.loads.cm, s.iterations = r.iterations, s.stopped_by = r.stopped_by;
-  if (motion) {
-    const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, {});
-    s.trim = u.band_mean_deg, s.steps = u.steps, s.stopped_by = u.stopped_by;
-  }
-  s.seconds = base::seconds_since(t0);
-  return s;
-}
-
 // f() on rank 0 alone on one thread (the reference), the other ranks waiting without spinning.
 template <class F>
-Solution on_rank0(const F& f) {
-  Solution s;
+CaseSolution on_rank0(const F& f) {
+  CaseSolution s;
   if (ranks().root()) {
     const int threads = omp_get_max_threads();
     omp_set_num_threads(1);
@@ -124,22 +97,23 @@ nlohmann::ordered_json verify_distributed(const verify::Options& opt) {
   // 2. The converged steady Cm; 3. the trim.
   const Placement place(whole);
   std::cout.setstate(std::ios::failbit);  // the solvers' own lines
-  const Solution steady_one = on_rank0([&] { return solve(whole, nullptr, steady_case, false); });
-  const Solution steady_ranks = solve(place.mesh(), place.distribution(), steady_case, false);
-  const Solution trim_one = on_rank0([&] { return solve(whole, nullptr, trim_case, true); });
-  const Solution trim_ranks = solve(place.mesh(), place.distribution(), trim_case, true);
+  const CaseSolution steady_one = on_rank0([&] { return solve_case(whole, nullptr, steady_case, false); });
+  const CaseSolution steady_ranks = solve_case(place.mesh(), place.distribution(), steady_case, false);
+  const CaseSolution trim_one = on_rank0([&] { return solve_case(whole, nullptr, trim_case, true); });
+  const CaseSolution trim_ranks = solve_case(place.mesh(), place.distribution(), trim_case, true);
   if (ranks().root()) std::cout.clear();
-  const double d_cm = std::abs(steady_ranks.cm - steady_one.cm), d_trim = std::abs(trim_ranks.trim - trim_one.trim);
+  const double d_cm = std::abs(steady_ranks.cm - steady_one.cm),
+               d_trim = std::abs(trim_ranks.band_mean_deg - trim_one.band_mean_deg);
   std::cout << std::setprecision(12) << "  steady Cm at 24 deg: one process " << steady_one.cm << " ("
             << steady_one.iterations << " iterations, " << steady_one.stopped_by << "), " << ranks().ranks << " ranks "
             << steady_ranks.cm << " (" << steady_ranks.iterations << ", " << steady_ranks.stopped_by
             << "); |difference| " << std::setprecision(3) << d_cm << " (<= " << kCmTolerance << ")\n"
-            << std::setprecision(8) << "  trim: one process " << trim_one.trim << " deg (" << trim_one.steps
+            << std::setprecision(8) << "  trim: one process " << trim_one.band_mean_deg << " deg (" << trim_one.steps
             << " steps, " << trim_one.stopped_by << ", " << std::setprecision(4) << trim_one.seconds << " s), "
-            << ranks().ranks << " ranks " << std::setprecision(8) << trim_ranks.trim << " deg (" << trim_ranks.steps
-            << " steps, " << trim_ranks.stopped_by << ", " << std::setprecision(4) << trim_ranks.seconds
-            << " s); |difference| " << std::setprecision(3) << d_trim << " deg (<= " << kTrimTolerance << "); speed-up "
-            << trim_one.seconds / trim_ranks.seconds << "\n";
+            << ranks().ranks << " ranks " << std::setprecision(8) << trim_ranks.band_mean_deg << " deg ("
+            << trim_ranks.steps << " steps, " << trim_ranks.stopped_by << ", " << std::setprecision(4)
+            << trim_ranks.seconds << " s); |difference| " << std::setprecision(3) << d_trim
+            << " deg (<= " << kTrimTolerance << "); speed-up " << trim_one.seconds / trim_ranks.seconds << "\n";
   // (rank 0 holds the comparisons; every rank returns its verdict)
   const bool passed_here = residual <= kResidualTolerance && control > kResidualTolerance && d_cm <= kCmTolerance &&
                            d_trim <= kTrimTolerance && trim_one.stopped_by == "criterion" &&
@@ -155,8 +129,8 @@ nlohmann::ordered_json verify_distributed(const verify::Options& opt) {
                    {"iterations", {steady_one.iterations, steady_ranks.iterations}},
                    {"stopped_by", {steady_one.stopped_by, steady_ranks.stopped_by}},
                    {"seconds", {steady_one.seconds, steady_ranks.seconds}}};
-  out["trim"] = {{"alpha_one_process_deg", trim_one.trim},
-                 {"alpha_ranks_deg", trim_ranks.trim},
+  out["trim"] = {{"alpha_one_process_deg", trim_one.band_mean_deg},
+                 {"alpha_ranks_deg", trim_ranks.band_mean_deg},
                  {"difference_deg", d_trim},
                  {"steps", {trim_one.steps, trim_ranks.steps}},
                  {"stopped_by", {trim_one.stopped_by, trim_ranks.stopped_by}},

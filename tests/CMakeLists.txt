@@ -125,7 +125,9 @@ endif()
 # mpiexec --bind-to none -n 2 build/bin/trim_bench. (The steady iteration's and the residual's
 # scaling: mpiexec -n 2 build/bin/freetrim bench.)
 if(FREETRIM_MPI)
-  add_executable(trim_bench mpi/trim_bench.cpp)
+  add_executable(trim_bench mpi/trim_bench.cpp ${CMAKE_SOURCE_DIR}/app/distributed_compare.cpp
+                            ${CMAKE_SOURCE_DIR}/app/ranks_mpi.cpp)
+  target_include_directories(trim_bench PRIVATE ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(trim_bench PRIVATE ft_mpi ft_cgal_mesher ft_core)
   target_compile_definitions(trim_bench PRIVATE FREETRIM_SOURCE_DIR="${FREETRIM_SOURCE_DIR}")
 endif()

@@ -86,22 +86,33 @@ long differing_pixels(const std::string& a, const std::string& b) {
   return n;
 }
 
-// A small box mesh whose x = 0 face is the "body", with fields, written as run outputs.
-void write_box_run(const fs::path& d) {
+// A small box mesh whose x = 0 face is the "body".
+mesh::TetMesh box() {
   mesh::BoxMeshSpec s;
   s.nx = s.ny = s.nz = 6;
   s.lo = {-0.5, -0.5, -0.5};
   s.hi = {0.5, 0.5, 0.5};
   s.tag = [](const mesh::Vec3& c) { return c.x() < -0.5 + 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
-  const mesh::TetMesh m = mesh::TetMesh::build(mesh::box_mesh(s), "box");
-  io::write_vtu_mesh((d / "mesh.vtu").string(), m.to_raw());
-  flow::FreeStream fs{4.0, 15.0, ReferenceVelocity::FreeStream, flow::Gas{}};
+  return mesh::TetMesh::build(mesh::box_mesh(s), "box");
+}
+const flow::FreeStream kBoxStream{4.0, 15.0, ReferenceVelocity::FreeStream, flow::Gas{}};
+
+// Density and pressure growing towards the body, per cell of m.
+std::vector<flow::State> box_state(const mesh::TetMesh& m) {
+  const flow::FreeStream& fs = kBoxStream;
   std::vector<flow::State> q(size_t(m.n_cells()));
   for (mesh::Index c = 0; c < m.n_cells(); ++c) {
     const double x = m.cell_centroid[c].x();
     q[c] = flow::Gas{}.conserved({1.0 + 2.0 * (0.5 - x), fs.velocity(), fs.pressure() * (1.0 + 20.0 * (0.5 - x))});
   }
-  io::write_volume_fields((d / "fields.vtu").string(), m, q, fs);
+  return q;
+}
+
+// The box with its fields, written as run outputs.
+void write_box_run(const fs::path& d) {
+  const mesh::TetMesh m = box();
+  io::write_vtu_mesh((d / "mesh.vtu").string(), m.to_raw());
+  io::write_volume_fields((d / "fields.vtu").string(), m, box_state(m), kBoxStream);
 }
 }  // namespace
 
@@ -173,25 +184,15 @@ TEST(Viz, PiecesOfADistributedRunAreDrawnAsTheWholeField) {
   const fs::path d = scratch() / "pieces";
   fs::create_directories(d / "pieces");
   write_box_run(d);
-  mesh::BoxMeshSpec s;
-  s.nx = s.ny = s.nz = 6;
-  s.lo = {-0.5, -0.5, -0.5};
-  s.hi = {0.5, 0.5, 0.5};
-  s.tag = [](const mesh::Vec3& c) { return c.x() < -0.5 + 1e-12 ? int32_t(mesh::kBody) : int32_t(mesh::kFarField); };
-  const mesh::TetMesh m = mesh::TetMesh::build(mesh::box_mesh(s), "box");
-  flow::FreeStream fs{4.0, 15.0, ReferenceVelocity::FreeStream, flow::Gas{}};
+  const mesh::TetMesh m = box();
   const std::vector<int> part = parallel::partition_cells(m, 3);
   std::vector<std::string> files;
   std::vector<io::CellArray> arrays;
   for (int p = 0; p < 3; ++p) {
     const parallel::SubMesh piece = parallel::extract_sub_mesh(m, part, p);
-    std::vector<flow::State> q(size_t(piece.mesh.n_cells()));
-    for (mesh::Index c = 0; c < piece.mesh.n_cells(); ++c) {
-      const double x = piece.mesh.cell_centroid[c].x();
-      q[c] = flow::Gas{}.conserved({1.0 + 2.0 * (0.5 - x), fs.velocity(), fs.pressure() * (1.0 + 20.0 * (0.5 - x))});
-    }
     files.push_back("pieces/fields_" + std::to_string(p) + ".vtu");
-    arrays = io::write_volume_fields((d / files.back()).string(), piece.mesh, q, fs, nullptr, nullptr, piece.n_owned);
+    arrays = io::write_volume_fields((d / files.back()).string(), piece.mesh, box_state(piece.mesh), kBoxStream,
+                                     nullptr, nullptr, piece.n_owned);
   }
   io::write_pvtu((d / "fields.pvtu").string(), files, arrays);
   vtkNew<vtkXMLPUnstructuredGridReader> r;

@@ -6,48 +6,22 @@
 #include <mpi.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
-#include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
+#include "distributed_compare.hpp"
 #include "io/case_file.hpp"
-#include "parallel/halo.hpp"
 #include "mpi_bench.hpp"
+#include "parallel/halo.hpp"
 #include "parallel/partition.hpp"
 #include "parallel/sub_mesh.hpp"
-#include "run/steady.hpp"
-#include "run/unsteady.hpp"
 
 using namespace ft;
 
-namespace {
-struct Trim {
-  long steady_iterations = 0, steps = 0;
-  double alpha = 0, band_mean = 0, seconds = 0;
-  double steady_seconds = 0, flow_seconds = 0, motion_seconds = 0;  // of the motion: the flow, the mesh motion
-  std::string stopped_by;
-};
-
-Trim to_trim(const mesh::TetMesh& m0, const io::Case& c, parallel::Distribution* d) {
-  const auto t0 = std::chrono::steady_clock::now();
-  mesh::TetMesh m = m0;
-  flow::Residual residual(m, run::flow_config_from_case(c));
-  residual.set_distribution(d);
-  std::vector<flow::State> q(size_t(m.n_cells()), residual.config().free_stream.state());
-  Trim t;
-  const run::SteadyResult r = run::solve_steady(residual, q, c);
-  t.steady_iterations = r.iterations, t.steady_seconds = r.seconds;
-  const run::UnsteadyResult u = run::run_unsteady(residual, m, q, c, {});
-  t.steps = u.steps, t.alpha = u.alpha_deg, t.band_mean = u.band_mean_deg, t.stopped_by = u.stopped_by;
-  t.flow_seconds = u.flow_seconds, t.motion_seconds = u.motion_seconds;
-  t.seconds = base::seconds_since(t0);
-  return t;
-}
-}  // namespace
+using Trim = app::CaseSolution;
 
 int main(int argc, char** argv) {
   const auto [rank, ranks] = start_mpi(&argc, &argv);
@@ -61,15 +35,15 @@ int main(int argc, char** argv) {
   Trim one_thread, serial;
   if (rank == 0) {
     omp_set_num_threads(1);
-    one_thread = to_trim(whole, c, nullptr);
+    one_thread = app::solve_case(whole, nullptr, c, true);
     omp_set_num_threads(ranks);
-    serial = to_trim(whole, c, nullptr);
+    serial = app::solve_case(whole, nullptr, c, true);
   }
   quiet_barrier();
   omp_set_num_threads(1);
   const parallel::SubMesh piece = parallel::extract_sub_mesh(whole, parallel::partition_cells(whole, ranks), rank);
   parallel::Halo halo(MPI_COMM_WORLD, piece);
-  const Trim distributed = to_trim(piece.mesh, c, &halo);
+  const Trim distributed = app::solve_case(piece.mesh, &halo, c, true);
   std::cout.clear();
   std::vector<double> per_rank(size_t(2 * ranks));  // owned cells, seconds in MPI
   const double mine[2] = {double(piece.n_owned), halo.communication_seconds()};
@@ -80,7 +54,7 @@ int main(int argc, char** argv) {
       std::printf(
           "  %-28s %5ld steady iterations, %4ld steps (%s), alpha %.6f deg, band mean %.6f deg, %.1f s\n"
           "  %-28s (steady start %.1f s; motion: flow %.1f s, mesh motion %.1f s)\n",
-          what, t.steady_iterations, t.steps, t.stopped_by.c_str(), t.alpha, t.band_mean, t.seconds, "",
+          what, t.iterations, t.steps, t.stopped_by.c_str(), t.alpha_deg, t.band_mean_deg, t.seconds, "",
           t.steady_seconds, t.flow_seconds, t.motion_seconds);
     };
     char label[64];
@@ -93,7 +67,7 @@ int main(int argc, char** argv) {
       std::printf("  rank %d: %.0f owned cells, %.1f s in exchanges and reductions (messages and waiting)\n", p,
                   per_rank[size_t(2 * p)], per_rank[size_t(2 * p + 1)]);
     std::printf("  trim difference %.2e deg; speed-up %.2f over 1 thread, %.2f over %d threads\n",
-                distributed.band_mean - serial.band_mean, one_thread.seconds / distributed.seconds,
+                distributed.band_mean_deg - serial.band_mean_deg, one_thread.seconds / distributed.seconds,
                 serial.seconds / distributed.seconds, ranks);
   }
   MPI_Finalize();
