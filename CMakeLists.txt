@@ -60,7 +60,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 # VTK for files (the solver's edge) and, separately, for headless rendering (viz/).
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 set(VTK_IO_LIBRARIES ${VTK_LIBRARIES})
 if(FREETRIM_RENDERING)
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCore

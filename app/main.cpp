@@ -80,6 +80,15 @@ std::function<void()> prepare_folder(const CaseArgs& a, const ft::io::Case& c) {
   return [&a, &c] { ft::app::prepare_output_folder(out_dir(a, c), c.resolved, a.force); };
 }
 
+// The mesh step on rank 0 (the one that writes the mesh files), its mesh and summary sent to the
+// other ranks of a distributed run.
+ft::app::MeshStep mesh_step_on_rank0(const std::function<ft::app::MeshStep()>& step) {
+  ft::app::MeshStep s;
+  if (ft::app::ranks().root()) s = step();
+  ft::app::broadcast_mesh(s.mesh, s.summary);
+  return s;
+}
+
 int cmd_mesh(const CaseArgs& a) {
   const ft::io::Case c = load(a);
   const auto step = ft::app::run_mesh_step(c, out_dir(a, c), true, prepare_folder(a, c));
@@ -166,12 +175,10 @@ int cmd_run(const CaseArgs& a) {
   ft::io::Case mesh_case = c;
   if (a.resume) mesh_case.mesh.file = dir + "/mesh.ftm";  // the very mesh of the checkpoint
   // A new run replaces an earlier one's outputs once its inputs are read; a resume keeps them.
-  // Distributed, rank 0 meshes (and writes the mesh files) and sends the mesh to the others.
-  ft::app::MeshStep step;
-  if (ft::app::ranks().root())
-    step = a.resume ? ft::app::run_mesh_step(mesh_case, dir, true)
+  const ft::app::MeshStep step = mesh_step_on_rank0([&] {
+    return a.resume ? ft::app::run_mesh_step(mesh_case, dir, true)
                     : ft::app::run_mesh_step(mesh_case, dir, true, prepare_folder(a, c));
-  ft::app::broadcast_mesh(step.mesh, step.summary);
+  });
   const nlohmann::ordered_json summary = ft::app::run_case(c, step.mesh, dir, step.summary, a.resume);
   if (a.json) std::cout << summary.dump() << "\n";
   // incomplete runs say why in summary.json
@@ -423,9 +430,8 @@ int main(int argc, char** argv) {
       const std::vector<double> alphas = ft::app::parse_alpha_range(sweep_alpha);
       const ft::io::Case c = load(sweep_args);
       const std::string dir = out_dir(sweep_args, c);
-      ft::app::MeshStep step;  // (distributed: rank 0's, sent to the others)
-      if (ranks.root()) step = ft::app::run_mesh_step(c, dir, true, prepare_folder(sweep_args, c));
-      ft::app::broadcast_mesh(step.mesh, step.summary);
+      const ft::app::MeshStep step =
+          mesh_step_on_rank0([&] { return ft::app::run_mesh_step(c, dir, true, prepare_folder(sweep_args, c)); });
       const auto result = ft::app::run_sweep(c, step.mesh, alphas, dir, sweep_impulsive, sweep_turn);
       if (sweep_args.json) std::cout << result.dump() << "\n";
       return 0;

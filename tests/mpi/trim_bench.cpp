@@ -3,7 +3,6 @@
 // then on the N ranks with one thread each. Prints each run's steps, trim (the band's mean alpha) and wall
 // time: the trims should agree within the inner iterations' convergence, the time is the speed-up.
 //   mpiexec --bind-to none -n 2 trim_bench [CASE [MAX_STEPS]]   (default cases/note_case3.json)
-#include <mpi.h>
 #include <omp.h>
 
 #include <cstdio>
@@ -14,24 +13,22 @@
 #include "case_geometry.hpp"
 #include "distributed_compare.hpp"
 #include "io/case_file.hpp"
-#include "mpi_bench.hpp"
-#include "parallel/halo.hpp"
-#include "parallel/partition.hpp"
-#include "parallel/sub_mesh.hpp"
+#include "placement.hpp"
+#include "ranks.hpp"
 
 using namespace ft;
 
 using Trim = app::CaseSolution;
 
 int main(int argc, char** argv) {
-  const auto [rank, ranks] = start_mpi(&argc, &argv);
+  const app::RankScope scope(&argc, &argv);
+  const int rank = app::ranks().rank, ranks = app::ranks().ranks;
   const std::string case_path = argc > 1 ? argv[1] : FREETRIM_SOURCE_DIR "/cases/note_case3.json";
   if (const char* cache = std::getenv("FREETRIM_MESH_CACHE")) meshgen::set_mesh_cache(cache);
   io::Case c = io::load_case(case_path);
   if (argc > 2) c.dynamics.max_steps = std::atol(argv[2]);  // a shorter measurement
-  // Every rank meshes (the mesh cache, when set, makes that a read; the mesher is deterministic).
-  const mesh::TetMesh whole = mesh::TetMesh::build(meshgen::generate_mesh(c), c.name);
-  std::cout.setstate(std::ios::failbit);  // the solvers' own lines, once per rank
+  const mesh::TetMesh whole = app::shared_mesh(c, c.name);
+  std::cout.setstate(std::ios::failbit);  // the solvers' own lines
   Trim one_thread, serial;
   if (rank == 0) {
     omp_set_num_threads(1);
@@ -39,15 +36,13 @@ int main(int argc, char** argv) {
     omp_set_num_threads(ranks);
     serial = app::solve_case(whole, nullptr, c, true);
   }
-  quiet_barrier();
+  app::quiet_barrier();
   omp_set_num_threads(1);
-  const parallel::SubMesh piece = parallel::extract_sub_mesh(whole, parallel::partition_cells(whole, ranks), rank);
-  parallel::Halo halo(MPI_COMM_WORLD, piece);
-  const Trim distributed = app::solve_case(piece.mesh, &halo, c, true);
-  std::cout.clear();
-  std::vector<double> per_rank(size_t(2 * ranks));  // owned cells, seconds in MPI
-  const double mine[2] = {double(piece.n_owned), halo.communication_seconds()};
-  MPI_Gather(mine, 2, MPI_DOUBLE, per_rank.data(), 2, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  const app::Placement place(whole);
+  const Trim distributed = app::solve_case(place.mesh(), place.distribution(), c, true);
+  // Per rank: owned cells, seconds in MPI.
+  const std::vector<double> per_rank =
+      app::gather_on_root({double(place.owned_cells()), place.distribution()->communication_seconds()});
   if (rank == 0) {
     std::printf("%s, %d cells\n", case_path.c_str(), whole.n_cells());
     auto print = [](const char* what, const Trim& t) {
@@ -70,6 +65,5 @@ int main(int argc, char** argv) {
                 distributed.band_mean_deg - serial.band_mean_deg, one_thread.seconds / distributed.seconds,
                 serial.seconds / distributed.seconds, ranks);
   }
-  MPI_Finalize();
   return 0;
 }
