@@ -281,6 +281,13 @@ int main(int argc, char** argv) {
   verify->add_option("--studies", verify_opt.studies,
                      "mesh-families: the mesh-study folders to compare (two or more); adaptation: the uniform mesh "
                      "study's and the adapted mesh's");
+  verify->add_option("--out", verify_opt.out_dir,
+                     "uniqueness: folder for each start's body surface and the two most different flows (.vtu)");
+  verify
+      ->add_option("--order", verify_opt.order,
+                   "uniqueness: the order of the solves from the four starts (1: first order from the same "
+                   "second-order flows, the control that one flow is found where there is one)")
+      ->check(CLI::IsMember({1, 2}));
   verify->add_option("--flux", verify_opt.flux, "consistency, uniqueness: this flux in place of note case 3's")
       ->check(CLI::IsMember(ft::io::find_schema_key("flow.flux")->choices));
   verify->add_flag("--json", verify_json, "End stdout with one line of JSON: the result");

@@ -185,6 +185,8 @@ JSON
 bad "size field: not a size-field file" 2 'key "mesh.size_field": .*field.bin' "$exe" mesh "$work/field.json" --out "$work/f"
 bad "verify: --flux for a check that does not take it" 1 "--flux applies to the consistency and uniqueness checks, not to 'sphere'" \
   "$exe" verify sphere --flux steger_warming
+bad "verify: --order for a check that does not take it" 1 "--out and --order apply to the uniqueness check, not to 'consistency'" \
+  "$exe" verify consistency --order 1
 
 echo "$passes passed, $fails failed"
 table="# What each bad input gets

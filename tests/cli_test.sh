@@ -209,15 +209,21 @@ cp -r "$work/study" "$work/verify/initial_angles"
 echo '{"name":"freestream-moving","steps":4,"motions":[{"scheme":"explicit","motion":"whole-mesh rotation","max_rel_deviation":1e-15,"history_step":[1,2,3,4],"history_deviation":[0,1e-16,2e-16,1e-15],"history_deviation_gcl_off":[1e-5,2e-5,3e-5,4e-5]}],"max_rel_deviation":1e-15,"max_rel_deviation_gcl_off":4e-5,"passed":true}' >"$work/verify/freestream_moving.log"
 echo '{"name":"temporal-order","observed_order":1.2,"passed":false}' >"$work/verify/temporal_order.log"
 echo '{"name":"cone15","cp_exact":0.2,"levels":[{"level":"coarse","cells":10,"rel_error":0.01,"cp_profile":[{"x":0.325,"cp":0.21},{"x":0.375,"cp":0.2}]}],"rel_error":0.01,"threshold":0.03,"passed":true}' >"$work/verify/cone15.log"
+# Two flows at one angle (a failed uniqueness check): the report lists each start's flow.
+echo '{"name":"uniqueness","level":"fine","cells":10,"flux":"van_leer","alpha_deg":24,"tolerance_cm":1e-8,"starts":[{"start":"free stream","cm":5.7e-4,"cy":-1.3e-4,"surface_cp_peak":{"cp":1.8,"x":0.03,"r":0.3,"azimuth_deg":2},"residual_drop_orders":10.6,"iterations":2638},{"start":"a free run","cm":-1.12e-3,"cy":-1.35e-3,"surface_cp_peak":{"cp":1.98,"x":0.05,"r":0.38,"azimuth_deg":-20},"residual_drop_orders":7.9,"iterations":2740}],"cm_spread":1.69e-3,"pressure_difference":0.3,"pressure_difference_cell":{"cell":5,"x":[-0.1,0.3,0.3]},"criterion":"Cm from 2 starts within 1e-08","measured":1.69e-3,"passed":false}' >"$work/verify/uniqueness.log"
 echo "a program that stopped before its result" >"$work/verify/broken.log"
 check "report of a verification folder" "$exe" report "$work/verify"
-check "verification: two checks failed" grep -q '"checks_failed": 2' "$work/verify/summary.json"
+check "verification: three checks failed" grep -q '"checks_failed": 3' "$work/verify/summary.json"
+check "verification: the uniqueness check's starts listed" grep -q "One flow per angle" "$work/verify/index.html"
+check "verification: each start's flow, where its pressure peaks" \
+  grep -q '<td>a free run</td><td>-0.00112</td><td>-0.00135</td><td>1.98</td><td>0.38</td><td>-20</td>' "$work/verify/index.html"
+check "verification: where the two flows differ" grep -q 'in cell 5 at (-0.1, 0.3, 0.3)' "$work/verify/index.html"
 check "verification: FAILED in the table" grep -q '>FAILED<' "$work/verify/index.html"
 check "verification: the study's report linked" grep -q 'href="initial_angles/index.html"' "$work/verify/index.html"
 check "verification: deviation against step drawn" test -f "$work/verify/freestream_moving_explicit.png"
 links_resolve "$work/verify" 5
 python3 "$src/verify/summarize.py" "$work/verify" >"$work/summary.txt" 2>&1; rc=$?
-if [ "$rc" = 1 ] && grep -q "of 5 checks passed" "$work/summary.txt"; then passes=$((passes + 1)); else
+if [ "$rc" = 1 ] && grep -q "of 6 checks passed" "$work/summary.txt"; then passes=$((passes + 1)); else
   fails=$((fails + 1)); echo "FAIL: verification summary (exit $rc, wanted 1)"; cat "$work/summary.txt"; fi
 
 # A study of cases that differ only in their dynamics: the second takes the first one's steady start.

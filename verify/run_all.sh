@@ -145,8 +145,8 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   # The fine mesh with another flux: van Leer's has two steady branches near trim there (docs/findings).
   step consistency_fine_steger_warming "$exe" verify consistency --level fine --flux steger_warming --json
   step frame_invariance  "$exe" verify frame-invariance --json
-  step uniqueness        "$exe" verify uniqueness --json
-  step uniqueness_medium "$exe" verify uniqueness --level medium --json
+  step uniqueness        "$exe" verify uniqueness --out "$out/uniqueness_flows" --json
+  step uniqueness_medium "$exe" verify uniqueness --level medium --out "$out/uniqueness_medium_flows" --json
   step trim_solver       "$exe" verify trim-solver --json
   step trim_solver_medium "$exe" verify trim-solver --level medium --json
   # Free and forced oscillations at four reduced frequencies (coarse): the pitch-damping sums agree.
@@ -193,7 +193,7 @@ sphere, the consistency check and the mesh study are in the full profile)."
   # the two at a time end together; bench alone, first.
   step bench             "$exe" bench --level coarse --repeats 2 --json
   distributed_step
-  step uniqueness        "$exe" verify uniqueness --json
+  step uniqueness        "$exe" verify uniqueness --out "$out/uniqueness_flows" --json
   step frame_invariance  "$exe" verify frame-invariance --json
   step trim_solver       "$exe" verify trim-solver --json
   step cone20            "$exe" verify cone20 --level coarse --json

@@ -8,15 +8,21 @@
 // limiter frozen at some iteration is part of that start's history, not of the discrete problem);
 // each solve runs the same iterations, and its residual drop is reported. Where the discrete
 // problem has several stationary solutions the check fails and prints where the states differ
-// most.
+// most, and, for each start, where its surface pressure peaks and its side force (the fine
+// capsule's second flows peak near the cap's edge, off the pitch plane: docs/findings). With
+// --out it writes each start's body surface and the two most different flows' fields there.
+// With --order 1 the four starts (the same second-order flows) are solved at first order: the
+// control that the check passes where the discrete problem has one solution.
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
 #include "case_geometry.hpp"
 #include "io/case_file.hpp"
+#include "io/vtu_fields.hpp"
 #include "motion/rigid_motion.hpp"
 #include "run/steady.hpp"
 #include "run/unsteady.hpp"
@@ -27,6 +33,25 @@ namespace ft::verify {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr long kIterations = 3000;  // the steady iterations of each start (--steps)
+
+// Where a flow's body surface pressure is highest: Cp, and the face's centroid as x, the distance
+// r from the axis and the azimuth from the windward pitch plane (y = 0, z < 0), in degrees.
+struct SurfacePeak {
+  double cp = -INFINITY, x = 0, r = 0, azimuth_deg = 0;
+};
+SurfacePeak surface_peak(const mesh::TetMesh& m, const std::vector<double>& p_wall, const flow::FreeStream& fs) {
+  SurfacePeak peak;
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    const size_t b = size_t(f - m.n_interior_faces);
+    if (m.boundary_tag[b] != mesh::kBody) continue;
+    const double cp = (p_wall[b] - fs.pressure()) / fs.dynamic_pressure();
+    if (cp <= peak.cp) continue;
+    const auto& n = m.face_nodes[f];
+    const mesh::Vec3 c = (m.x[n[0]] + m.x[n[1]] + m.x[n[2]]) / 3.0;
+    peak = {cp, c.x(), std::hypot(c.y(), c.z()), std::atan2(c.y(), -c.z()) / kDeg};
+  }
+  return peak;
+}
 }  // namespace
 
 nlohmann::ordered_json uniqueness(const Options& opt) {
@@ -35,7 +60,7 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   const std::string case_path = validation_case("note_case3.json");
   const nlohmann::json note_case3 = note_case3_json(opt);
   // The note case 3's keys at angle a; from_free_stream: with its first-order start.
-  auto make_case = [&](double a, bool from_free_stream) {
+  auto make_case = [&](double a, bool from_free_stream, int order = 2) {
     nlohmann::json j = note_case3;
     j.merge_patch({{"name", "uniqueness"},
                    {"mesh", {{"level", level}}},
@@ -47,14 +72,16 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
                      {"residual_orders", 12},
                      {"cm_tolerance", 0.1 * tol_cm},
                      {"max_iterations", opt.steps > 0 ? opt.steps : kIterations}}}});
-    if (!from_free_stream) j["steady"]["first_order_iterations"] = 0;
+    if (!from_free_stream || order == 1) j["steady"]["first_order_iterations"] = 0;
+    if (order == 1) j["flow"]["order"] = 1;
     return io::parse_case(j.dump(), case_path + " (uniqueness, " + level + " capsule)");
   };
   const io::Case c = make_case(alpha, true);
   const mesh::TetMesh m = mesh::TetMesh::build(meshgen::generate_mesh(c), "capsule " + level);
   std::cout << "uniqueness: " << level << " capsule mesh (" << m.n_cells() << " cells), note case 3's flow (flux "
             << c.flow.flux << ") at " << alpha << " deg from four starts, the limiter live, " << c.steady.max_iterations
-            << " iterations at most each\n";
+            << " iterations at most each"
+            << (opt.order == 1 ? "; each start solved at first order (the starts are second-order flows)" : "") << "\n";
   struct Start {
     std::string name;
     std::vector<flow::State> q;
@@ -109,28 +136,44 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
     std::cout << "  " << name.str() << ", step " << u.steps << "\n" << std::flush;
     starts.push_back({name.str(), q, false});
   }
-  nlohmann::ordered_json out{{"name", "uniqueness"}, {"level", level},
-                             {"cells", m.n_cells()}, {"flux", std::string(word(c.flow.flux))},
-                             {"alpha_deg", alpha},   {"tolerance_cm", tol_cm}};
+  nlohmann::ordered_json out{
+      {"name", "uniqueness"}, {"level", level},     {"cells", m.n_cells()},  {"flux", std::string(word(c.flow.flux))},
+      {"order", opt.order},   {"alpha_deg", alpha}, {"tolerance_cm", tol_cm}};
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   std::vector<double> cms;
   std::vector<std::vector<flow::State>> finals;
   for (Start& s : starts) {
-    const io::Case cs = make_case(alpha, s.from_free_stream);
+    const io::Case cs = make_case(alpha, s.from_free_stream, opt.order);
     flow::Residual residual(m, run::flow_config_from_case(cs));
     const run::SteadyResult r = run::solve_steady(residual, s.q, cs);
     const double r_end = r.history.empty() ? NAN : r.history.back().residual_rho;
+    const flow::FreeStream& fs = residual.config().free_stream;
+    std::vector<double> p_wall;
+    residual.boundary_pressure(s.q, p_wall);
+    const SurfacePeak peak = surface_peak(m, p_wall, fs);
+    const double cy = r.loads.force.y() / (fs.dynamic_pressure() * flow::kReferenceArea);
     std::cout << std::setprecision(12) << "  from " << s.name << ": Cm " << r.loads.cm << std::setprecision(4)
               << " (residual " << r_end << ", down " << r.residual_drop_orders << " orders, " << r.iterations
-              << " iterations, " << r.stopped_by << ", " << r.seconds << " s)\n"
+              << " iterations, " << r.stopped_by << ", " << r.seconds << " s); surface Cp peaks at " << peak.cp
+              << " at x " << peak.x << ", r " << peak.r << ", " << peak.azimuth_deg
+              << " deg from the windward pitch plane; Cy " << cy << "\n"
               << std::flush;
-    table.push_back({{"start", s.name},
-                     {"cm", r.loads.cm},
-                     {"residual", r_end},
-                     {"residual_drop_orders", r.residual_drop_orders},
-                     {"iterations", r.iterations},
-                     {"stopped_by", r.stopped_by},
-                     {"seconds", r.seconds}});
+    table.push_back(
+        {{"start", s.name},
+         {"cm", r.loads.cm},
+         {"cy", cy},
+         {"surface_cp_peak", {{"cp", peak.cp}, {"x", peak.x}, {"r", peak.r}, {"azimuth_deg", peak.azimuth_deg}}},
+         {"residual", r_end},
+         {"residual_drop_orders", r.residual_drop_orders},
+         {"iterations", r.iterations},
+         {"stopped_by", r.stopped_by},
+         {"seconds", r.seconds}});
+    if (!opt.out_dir.empty()) {
+      std::filesystem::create_directories(opt.out_dir);
+      const std::string path = opt.out_dir + "/surface_" + std::to_string(table.size()) + ".vtu";
+      io::write_body_surface(path, m, p_wall, fs);
+      table.back()["surface"] = path;
+    }
     cms.push_back(r.loads.cm);
     finals.push_back(s.q);
   }
@@ -145,6 +188,14 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   out["cm_spread"] = spread;
   out["pressure_difference"] = d.relative;
   out["pressure_difference_cell"] = {{"cell", worst}, {"x", {x.x(), x.y(), x.z()}}};
+  if (!opt.out_dir.empty()) {  // the two most different flows, to be read side by side
+    const flow::FreeStream fs = run::flow_config_from_case(c).free_stream;
+    for (size_t i : {a, b}) {
+      const std::string path = opt.out_dir + "/fields_" + std::to_string(i + 1) + ".vtu";
+      io::write_volume_fields(path, m, finals[i], fs);
+      out["starts"][i]["fields"] = path;
+    }
+  }
   const bool passed = spread <= tol_cm;
   out["criterion"] = "Cm from " + std::to_string(starts.size()) + " starts within " + criterion_number(tol_cm) +
                      " (measured: the spread)";

@@ -87,6 +87,8 @@ std::vector<std::string> names() {
 nlohmann::ordered_json run(const std::string& name, const Options& opt) {
   if (!opt.flux.empty() && name != "consistency" && name != "uniqueness")
     throw std::invalid_argument("--flux applies to the consistency and uniqueness checks, not to '" + name + "'");
+  if ((!opt.out_dir.empty() || opt.order != 2) && name != "uniqueness")
+    throw std::invalid_argument("--out and --order apply to the uniqueness check, not to '" + name + "'");
   if (name == "freestream-fixed") return freestream_fixed(opt);
   if (name == "mms") return mms(opt);
   if (name == "cone15") return cone(opt, 15.0);

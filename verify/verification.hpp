@@ -13,9 +13,10 @@
 namespace ft::verify {
 
 struct Options {
-  std::string level;  // mesh level ("" = the verification's default)
-  long steps = 0;     // time steps / iterations (0 = the verification's default)
-  std::string out_dir = "reports/verify";
+  std::string level;    // mesh level ("" = the verification's default)
+  long steps = 0;       // time steps / iterations (0 = the verification's default)
+  std::string out_dir;  // uniqueness: where its flows go as .vtu files ("" = none)
+  int order = 2;        // uniqueness: flow.order of the solves from the four starts (the starts stay second order)
   std::vector<std::string> studies;  // mesh-families: the mesh-study folders to compare; adaptation: uniform, adapted
   std::string flux;                  // consistency, uniqueness: flow.flux in place of note case 3's ("" = the case's)
 };

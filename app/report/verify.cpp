@@ -363,6 +363,41 @@ json report_verify(const fs::path& dir) {
         "subtitle");
     r.table({"mesh", "method", "trim [deg]", "iterations", "cell updates", "wall time [s]"}, to_trim);
   }
+  // The uniqueness checks' starts: the flow each converged to, and where its surface pressure
+  // peaks (the fine capsule's two flows differ in where the windward stagnation region sits).
+  std::vector<std::vector<std::string>> starts;
+  std::vector<std::string> differ;
+  for (const auto& [name, j] : results) {
+    if (at(j, "name") != "uniqueness") continue;
+    const std::string mesh = value_text(at(j, "level")) + " (" + value_text(at(j, "cells")) + " cells), " +
+                             value_text(at(j, "flux")) + (number(j, "order") == 1 ? ", first order" : "") + ", " +
+                             sig(number(j, "alpha_deg"), 4) + " deg";
+    for (const auto& s : j.value("starts", json::array())) {
+      const json peak = at(s, "surface_cp_peak");
+      starts.push_back({mesh, value_text(at(s, "start")), sig(number(s, "cm"), 10), sig(number(s, "cy"), 4),
+                        sig(number(peak, "cp"), 4), sig(number(peak, "r"), 3), sig(number(peak, "azimuth_deg"), 3),
+                        sig(number(s, "residual_drop_orders"), 3), value_text(at(s, "iterations"))});
+    }
+    const json where = at(j, "pressure_difference_cell"), x = at(where, "x");
+    std::string point = "-";
+    if (x.is_array() && x.size() == 3)
+      point = "(" + sig(x[0].get<double>(), 3) + ", " + sig(x[1].get<double>(), 3) + ", " + sig(x[2].get<double>(), 3) +
+              ")";
+    differ.push_back(mesh + ": Cm spread " + sig(number(j, "cm_spread"), 3) + "; the two most different flows' " +
+                     "pressures differ most in cell " + value_text(at(where, "cell")) + " at " + point + ", by " +
+                     sig(number(j, "pressure_difference"), 3) + " of the largest pressure.");
+  }
+  if (!starts.empty()) {
+    r.heading("One flow per angle: the uniqueness checks' starts");
+    r.paragraph(
+        "The steady flow each start converged to at the check's angle: its Cm and side force Cy, where its "
+        "body surface pressure peaks (Cp, the distance r from the axis in D, the azimuth from the windward "
+        "pitch plane), the residual's fall and the iterations. Two flows show as two groups of rows.",
+        "subtitle");
+    r.table({"mesh, flux, angle", "start", "Cm", "Cy", "peak Cp", "at r [D]", "azimuth [deg]", "orders", "iterations"},
+            starts);
+    for (const std::string& line : differ) r.paragraph(line);
+  }
   // The pitch-damping checks' derivatives against reduced frequency (stable: the better-converged
   // forced sum is negative, where doubling the iterations moved it within the check's tolerance).
   std::vector<std::vector<std::string>> damping;
