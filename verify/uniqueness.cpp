@@ -196,6 +196,10 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
       out["starts"][i]["fields"] = path;
     }
   }
+  // A start stopped by the iteration limit has not converged: its Cm is not yet a flow's.
+  long unconverged = 0;
+  for (const auto& row : table) unconverged += row["stopped_by"] == "max_iterations";
+  out["unconverged_starts"] = unconverged;
   const bool passed = spread <= tol_cm;
   out["criterion"] = "Cm from " + std::to_string(starts.size()) + " starts within " + criterion_number(tol_cm) +
                      " (measured: the spread)";
@@ -203,8 +207,11 @@ nlohmann::ordered_json uniqueness(const Options& opt) {
   out["passed"] = passed;
   std::cout << std::setprecision(3) << "  Cm spread " << spread << " (<= " << tol_cm << "); the states of '"
             << starts[a].name << "' and '" << starts[b].name << "' differ most in cell " << worst << " at (" << x.x()
-            << ", " << x.y() << ", " << x.z() << "): pressure by " << d.relative << " of its largest value\n  "
-            << (passed ? "PASSED" : "FAILED") << "\n";
+            << ", " << x.y() << ", " << x.z() << "): pressure by " << d.relative << " of its largest value\n";
+  if (unconverged > 0)
+    std::cout << "  " << unconverged << " of the " << starts.size() << " starts stopped at the iteration limit "
+              << "before converging: the spread is partly theirs (--steps for more)\n";
+  std::cout << "  " << (passed ? "PASSED" : "FAILED") << "\n";
   return out;
 }
 
