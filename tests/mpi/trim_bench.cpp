@@ -40,9 +40,10 @@ int main(int argc, char** argv) {
   omp_set_num_threads(1);
   const app::Placement place(whole);
   const Trim distributed = app::solve_case(place.mesh(), place.distribution(), c, true);
-  // Per rank: owned cells, seconds in MPI.
+  // Per rank: owned cells, seconds in MPI (none in one process, which has no distribution).
+  const parallel::Distribution* d = place.distribution();
   const std::vector<double> per_rank =
-      app::gather_on_root({double(place.owned_cells()), place.distribution()->communication_seconds()});
+      app::gather_on_root({double(place.owned_cells()), d ? d->communication_seconds() : 0.0});
   if (rank == 0) {
     std::printf("%s, %d cells\n", case_path.c_str(), whole.n_cells());
     auto print = [](const char* what, const Trim& t) {
