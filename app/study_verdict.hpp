@@ -7,9 +7,10 @@
 //   initial_angle: every run met its criterion and the trims spread by at most
 //     kInitialAngleSpreadDeg (the trim is a property of the body, not of the release);
 //   mesh: every run met its criterion, the finest three levels converge monotonically (not
-//     oscillatory), GCI(fine) is at most kMeshGciDeg, their refinement ratios are at least
-//     kMeshRatioMin (Celik et al. 2008: "desirable that r be greater than 1.3") and no level's
-//     minimum dihedral angle is below kMeshMinDihedralDeg (the mesher's quality bound);
+//     oscillatory), GCI(fine) is at most kMeshGciDeg, the refinement ratio between each two
+//     neighbouring levels is at least kMeshRatioMin (Celik et al. 2008: "desirable that r be
+//     greater than 1.3"; the levels beyond the finest three too, or they add no information)
+//     and no level's minimum dihedral angle is below kMeshMinDihedralDeg (the mesher's quality bound);
 //   variants (one mesh, several discretisation choices: a table that measures the trim's
 //     sensitivity and bounds none): every run converged (static) or met its trim criterion
 //     (free: the ablation from the note's method) and every variant has a trim;
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace ft::app {
 
@@ -27,6 +29,21 @@ inline constexpr double kInitialAngleSpreadDeg = 0.05;
 inline constexpr double kMeshGciDeg = 0.3;
 inline constexpr double kMeshRatioMin = 1.3;
 inline constexpr double kMeshMinDihedralDeg = 12.0;
+
+// The smallest refinement ratio (N_finer / N_coarser)^(1/3) between neighbouring levels by cell
+// count, over the level rows that report their cells; NaN with fewer than two.
+inline double smallest_neighbour_ratio(const nlohmann::ordered_json& levels) {
+  std::vector<double> cells;
+  for (const auto& l : levels)
+    if (l.is_object() && l.contains("cells") && l["cells"].is_number()) cells.push_back(l["cells"].get<double>());
+  std::sort(cells.begin(), cells.end());
+  double smallest = NAN;
+  for (size_t i = 1; i < cells.size(); ++i) {
+    const double r = std::cbrt(cells[i] / cells[i - 1]);
+    smallest = std::isnan(smallest) ? r : std::min(smallest, r);
+  }
+  return smallest;
+}
 
 struct StudyVerdict {
   std::string threshold;
@@ -66,21 +83,25 @@ inline StudyVerdict study_verdict(const nlohmann::ordered_json& study) {
     for (const auto& l : study.value("levels", json::array()))
       if (get(l, "min_dihedral_deg").is_number())
         worst_dihedral = std::min(worst_dihedral, l["min_dihedral_deg"].get<double>());
+    const double smallest_ratio = smallest_neighbour_ratio(study.value("levels", json::array()));
     v.threshold = "every run met its trim criterion; the finest three levels converge monotonically; GCI(fine) <= " +
-                  json(kMeshGciDeg).dump() + " deg; refinement ratios >= " + json(kMeshRatioMin).dump() +
+                  json(kMeshGciDeg).dump() +
+                  " deg; refinement ratios between neighbouring levels >= " + json(kMeshRatioMin).dump() +
                   "; minimum dihedral angle >= " + json(kMeshMinDihedralDeg).dump() +
-                  " deg (measured: extrapolated trim, GCI(fine) [deg], oscillatory, r21, r32, minimum dihedral [deg])";
+                  " deg (measured: extrapolated trim, GCI(fine) [deg], oscillatory, r21, r32, minimum dihedral [deg], "
+                  "smallest ratio between neighbouring levels)";
     v.measured = {get(r, "alpha_trim_extrapolated_deg"),
                   get(r, "gci_fine_deg"),
                   get(r, "oscillatory"),
                   get(r, "r21"),
                   get(r, "r32"),
-                  std::isfinite(worst_dihedral) ? json(worst_dihedral) : json()};
+                  std::isfinite(worst_dihedral) ? json(worst_dihedral) : json(),
+                  std::isfinite(smallest_ratio) ? json(smallest_ratio) : json()};
     auto at_least = [&](const char* k, double lo) { return get(r, k).is_number() && get(r, k).get<double>() >= lo; };
     const json gci = get(r, "gci_fine_deg");
     v.passed = complete && r.is_object() && get(r, "oscillatory") == false && gci.is_number() &&
                gci.get<double>() <= kMeshGciDeg && at_least("r21", kMeshRatioMin) && at_least("r32", kMeshRatioMin) &&
-               !(worst_dihedral < kMeshMinDihedralDeg);
+               smallest_ratio >= kMeshRatioMin && !(worst_dihedral < kMeshMinDihedralDeg);
     return v;
   }
   if (kind == "variants") {

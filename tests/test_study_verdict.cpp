@@ -1,6 +1,8 @@
 // A study passes on its criterion, not because its runs finished (app/study_verdict.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "study_verdict.hpp"
 
 using ft::app::study_verdict;
@@ -17,7 +19,10 @@ json mesh_study(double gci_deg, bool oscillatory) {
                      {"oscillatory", oscillatory},
                      {"r21", 1.35},
                      {"r32", 1.33}};
-  s["levels"] = {{{"level", "a"}, {"min_dihedral_deg", 13.1}}, {{"level", "b"}, {"min_dihedral_deg", 12.4}}};
+  s["levels"] = {{{"level", "a"}, {"cells", 80000}, {"min_dihedral_deg", 13.1}},
+                 {{"level", "b"}, {"cells", 190000}, {"min_dihedral_deg", 12.4}},
+                 {{"level", "c"}, {"cells", 420000}, {"min_dihedral_deg", 12.9}},
+                 {{"level", "d"}, {"cells", 1000000}, {"min_dihedral_deg", 13.0}}};
   return s;
 }
 }  // namespace
@@ -55,6 +60,14 @@ TEST(StudyVerdict, AMeshStudyFailsOnLevelsTooCloseOrOnSlivers) {
   slivers["levels"][1]["min_dihedral_deg"] = 9.5;
   EXPECT_FALSE(study_verdict(slivers).passed);
   EXPECT_EQ(study_verdict(slivers).measured[5], json(9.5));
+  // A coarsest level beyond the finest three, too close to the next: r21 and r32 are Celik's, the
+  // fourth level adds nothing.
+  json crowded = mesh_study(0.2, false);
+  crowded["levels"][0]["cells"] = 110000;  // (190000 / 110000)^(1/3) = 1.20
+  EXPECT_FALSE(study_verdict(crowded).passed);
+  EXPECT_NEAR(study_verdict(crowded).measured[6].get<double>(), 1.1998, 1e-4);
+  EXPECT_NEAR(study_verdict(mesh_study(0.2, false)).measured[6].get<double>(), std::cbrt(420000.0 / 190000.0),
+              1e-12);  // the smallest of 1.334, 1.303, 1.335
 }
 
 TEST(StudyVerdict, ShortRunsOnlyHaveToEndWithoutFailing) {
