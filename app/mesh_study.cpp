@@ -95,10 +95,17 @@ json mesh_study_level_rows(const std::vector<MeshStudyLevel>& levels, const json
     bool all_met = true;
     size_t n = 0;
     json cells, quality = json::object();
+    double peak_mib = 0, solve_sum = 0;
+    size_t solved = 0;
     for (const auto& r : runs) {
       if (!r.is_object() || r.value("level", "") != level.name) continue;
       ++n;
       if (r.contains("cells")) cells = r["cells"];
+      // The level's cost: its largest run's memory, and the mean solve time of its runs (for a
+      // static study: of one converged angle).
+      if (std::isfinite(number_or_nan(r, "peak_memory_mib")))
+        peak_mib = std::max(peak_mib, r["peak_memory_mib"].get<double>());
+      if (std::isfinite(number_or_nan(r, "solve_seconds"))) solve_sum += r["solve_seconds"].get<double>(), ++solved;
       for (const char* k : {"min_dihedral_deg", "shoulder_edges_along"})
         if (r.contains(k)) quality[k] = r[k];
       if (trim_from == "static") {
@@ -114,6 +121,8 @@ json mesh_study_level_rows(const std::vector<MeshStudyLevel>& levels, const json
     row["cells"] = cells;
     for (const auto& [k, v] : quality.items()) row[k] = v;
     row["runs"] = n;
+    if (peak_mib > 0) row["peak_memory_mib"] = peak_mib;
+    if (solved > 0) row["solve_seconds_per_run"] = solve_sum / double(solved);
     if (trim_from == "static") {
       // The angles in ascending order with their Cm (a run that ended without a Cm is left out).
       std::vector<size_t> order(alpha.size());

@@ -33,9 +33,10 @@ std::string mesh_study_trim_from(const std::string& path, const nlohmann::ordere
 std::vector<double> mesh_study_static_angles(const std::string& path, const nlohmann::ordered_json& study);
 
 // study.json's "levels" (one row per level: cells, mesh quality, its runs' Cm or trim, the
-// level's trim and whether it has one) from the runs' rows ("level", "cells", "status",
-// "alpha_trim_deg", "criterion_met", and for static runs "alpha_deg", "cm", "min_dihedral_deg",
-// "shoulder_edges_along"), in the levels' order.
+// level's trim and whether it has one, its cost: the largest run's peak memory and the mean
+// solve time of a run) from the runs' rows ("level", "cells", "status", "alpha_trim_deg",
+// "criterion_met", "peak_memory_mib", "solve_seconds", and for static runs "alpha_deg", "cm",
+// "min_dihedral_deg", "shoulder_edges_along"), in the levels' order.
 nlohmann::ordered_json mesh_study_level_rows(const std::vector<MeshStudyLevel>& levels,
                                              const nlohmann::ordered_json& runs, const std::string& trim_from);
 

@@ -25,6 +25,7 @@
 #include "io/input_file.hpp"
 #include "io/output_file.hpp"
 #include "io/vtu_fields.hpp"
+#include "mesh_step.hpp"
 #include "placement.hpp"
 #include "ranks.hpp"
 #include "run/steady.hpp"
@@ -682,6 +683,9 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
   // The wall time of the solution (steady start and motion, over every resumed part; not the
   // meshing), whether it completed or failed.
   s["solve_seconds"] = s.value("solve_seconds", 0.0) + base::seconds_since(solve_start);
+  // This process's peak resident memory (the mesh, the flow and the solver's arrays; rank 0's in a
+  // distributed run), over this part of a resumed run.
+  s["peak_memory_mib"] = peak_rss_mib();
   if (place.root()) io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
   std::cout << "freetrim run: " << s["status"].get<std::string>()
             << (s.contains("reason") ? ": " + s["reason"].get<std::string>() : "") << "\n  wrote " << dir

@@ -409,7 +409,7 @@ json run_study(const std::string& path, int parallel_override, const std::string
     if (!m.level.empty()) row["level"] = m.level;
     if (s.is_object()) {
       for (const char* k : {"status", "reason", "alpha_trim_deg", "criterion_met", "steps", "physical_time",
-                            "wall_seconds", "solve_seconds", "cells"})
+                            "wall_seconds", "solve_seconds", "peak_memory_mib", "cells"})
         if (s.contains(k)) row[k] = s[k];
       if (s.contains("motion") && s["motion"].contains("final_alpha_deg"))
         row["final_alpha_deg"] = s["motion"]["final_alpha_deg"];
@@ -520,11 +520,13 @@ json run_study(const std::string& path, int parallel_override, const std::string
   if (out.contains("levels")) {
     std::cout << "\n"
               << std::left << std::setw(16) << "level" << std::setw(10) << "cells" << std::setw(10) << "min dih"
-              << std::setw(10) << "shoulder"
+              << std::setw(10) << "shoulder" << std::setw(10) << "MiB" << std::setw(10) << "s/run"
               << "alpha_trim_deg\n";
     for (const auto& l : out["levels"])
       std::cout << std::setw(16) << field(l, "level") << std::setw(10) << field(l, "cells") << std::setw(10)
                 << shown(l, "min_dihedral_deg", 4) << std::setw(10) << shown(l, "shoulder_edges_along", 3)
+                << std::setw(10) << shown(l, "peak_memory_mib", 4) << std::setw(10)
+                << shown(l, "solve_seconds_per_run", 4)
                 << (l.contains("alpha_trim_deg") ? shown(l, "alpha_trim_deg", 8)
                                                  : "- (" + field(l, "why_no_trim") + ")")
                 << "\n";

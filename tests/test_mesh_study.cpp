@@ -93,3 +93,19 @@ TEST(MeshStudy, StaticTrimsPerLevelAndTheirExtrapolation) {
   EXPECT_NE(rows2[1]["why_no_trim"].get<std::string>().find("converged"), std::string::npos);
   EXPECT_TRUE(mesh_study_richardson(rows2).is_null());
 }
+
+TEST(MeshStudy, ALevelsCostIsItsLargestRunsMemoryAndItsMeanSolveTime) {
+  const std::vector<MeshStudyLevel> levels{{"l1", {}}, {"l2", {}}, {"l3", {}}};
+  json runs = json::array();
+  for (const auto& l : levels)
+    for (double a : {22.0, 24.0, 26.0}) runs.push_back(steady_row(l.name, 1e5, a, 24.0));
+  runs[0]["peak_memory_mib"] = 180.0, runs[1]["peak_memory_mib"] = 210.5, runs[2]["peak_memory_mib"] = 190.0;
+  runs[0]["solve_seconds"] = 60.0, runs[1]["solve_seconds"] = 90.0, runs[2]["solve_seconds"] = 120.0;
+  runs[3]["solve_seconds"] = 10.0;  // l2: one run timed, none with its memory (an older summary)
+  const json rows = mesh_study_level_rows(levels, runs, "static");
+  EXPECT_EQ(rows[0]["peak_memory_mib"], json(210.5));
+  EXPECT_DOUBLE_EQ(rows[0]["solve_seconds_per_run"].get<double>(), 90.0);
+  EXPECT_FALSE(rows[1].contains("peak_memory_mib"));
+  EXPECT_DOUBLE_EQ(rows[1]["solve_seconds_per_run"].get<double>(), 10.0);
+  EXPECT_FALSE(rows[2].contains("solve_seconds_per_run"));
+}

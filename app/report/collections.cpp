@@ -217,13 +217,14 @@ json report_study(const fs::path& dir, const json& st) {
           cms += (i ? ", " : "") + fixed(l["alpha_deg"][i].get<double>(), 1) + ": " + sig(l["cm"][i].get<double>(), 4);
       level_rows.push_back({value_text(at(l, "level")), value_text(at(l, "cells")),
                             fixed(number(l, "min_dihedral_deg"), 2), fixed(number(l, "shoulder_edges_along"), 1),
+                            fixed(number(l, "peak_memory_mib"), 0), fixed(number(l, "solve_seconds_per_run"), 0),
                             from_static ? cms : "-",
                             at(l, "alpha_trim_deg").is_number() ? fixed(number(l, "alpha_trim_deg"), 3)
                                                                 : "- (" + value_text(at(l, "why_no_trim")) + ")"});
     }
-    r.table(
-        {"level", "cells", "min dihedral [deg]", "edges along the shoulder", "Cm at alpha [deg]", "alpha_trim [deg]"},
-        level_rows);
+    r.table({"level", "cells", "min dihedral [deg]", "edges along the shoulder", "peak memory of a run [MiB]",
+             from_static ? "solve time of an angle [s]" : "solve time [s]", "Cm at alpha [deg]", "alpha_trim [deg]"},
+            level_rows);
   }
   if (kind == "variants" && at(st, "variants").is_array()) {
     r.heading("Variants");
