@@ -1,5 +1,6 @@
 #include "mesh_step.hpp"
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
@@ -20,10 +22,20 @@
 
 namespace ft::app {
 
+// Linux's VmHWM (/proc/self/status), which reset_peak_rss can lower; elsewhere getrusage's
+// maximum, which nothing resets.
 double peak_rss_mib() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmHWM:  123456 kB"
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_maxrss) / 1024.0;
+}
+
+void reset_peak_rss() {
+  malloc_trim(0);  // the mesher's freed heap back to the system first, or it stays resident
+  std::ofstream("/proc/self/clear_refs") << "5";  // 5: reset the peak to the current resident size
 }
 
 namespace {

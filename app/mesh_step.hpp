@@ -21,7 +21,10 @@ struct MeshStep {
 // written (the output folder's policy, output_folder.hpp).
 MeshStep run_mesh_step(const io::Case& c, const std::string& out_dir, bool verbose,
                        const std::function<void()>& before_writing = {});
-// Peak resident memory of this process so far, in MiB.
+// Peak resident memory of this process so far, in MiB (since reset_peak_rss where Linux allows).
 double peak_rss_mib();
+// Starts the peak afresh from the memory resident now, so that a run's peak is its solver's and not
+// the mesher's before it (no effect where /proc/self/clear_refs is missing).
+void reset_peak_rss();
 
 }  // namespace ft::app

@@ -101,19 +101,21 @@ json mesh_study_level_rows(const std::vector<MeshStudyLevel>& levels, const json
       if (!r.is_object() || r.value("level", "") != level.name) continue;
       ++n;
       if (r.contains("cells")) cells = r["cells"];
-      // The level's cost: its largest run's memory, and the mean solve time of its runs (for a
-      // static study: of one converged angle).
-      if (std::isfinite(number_or_nan(r, "peak_memory_mib")))
-        peak_mib = std::max(peak_mib, r["peak_memory_mib"].get<double>());
-      if (std::isfinite(number_or_nan(r, "solve_seconds"))) solve_sum += r["solve_seconds"].get<double>(), ++solved;
       for (const char* k : {"min_dihedral_deg", "shoulder_edges_along"})
         if (r.contains(k)) quality[k] = r[k];
+      const bool met = trim_from == "static"
+                           ? r.value("status", "") == "complete" && std::isfinite(number_or_nan(r, "cm"))
+                           : r.value("criterion_met", false) && std::isfinite(number_or_nan(r, "alpha_trim_deg"));
+      // The level's cost: its largest run's memory, and the mean solve time of the runs that met
+      // their criterion (for a static study: of one converged angle).
+      if (std::isfinite(number_or_nan(r, "peak_memory_mib")))
+        peak_mib = std::max(peak_mib, r["peak_memory_mib"].get<double>());
+      if (met && std::isfinite(number_or_nan(r, "solve_seconds")))
+        solve_sum += r["solve_seconds"].get<double>(), ++solved;
       if (trim_from == "static") {
-        const bool met = r.value("status", "") == "complete" && std::isfinite(number_or_nan(r, "cm"));
         all_met = all_met && met;
         if (std::isfinite(number_or_nan(r, "cm"))) alpha.push_back(r["alpha_deg"]), cm.push_back(r["cm"]);
       } else {
-        const bool met = r.value("criterion_met", false) && std::isfinite(number_or_nan(r, "alpha_trim_deg"));
         all_met = all_met && met;
         if (met) row["alpha_trim_deg"] = r["alpha_trim_deg"];
       }

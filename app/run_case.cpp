@@ -643,6 +643,7 @@ void start_and_move(const io::Case& c, const Placement& place, mesh::TetMesh& mo
 nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const std::string& dir,
                                 const nlohmann::ordered_json& mesh_summary, bool resume) {
   const auto solve_start = std::chrono::steady_clock::now();
+  reset_peak_rss();
   nlohmann::ordered_json s;
   if (resume) {  // the steady start's summary, written before the motion began
     std::ifstream in(dir + "/summary.json");
@@ -683,8 +684,8 @@ nlohmann::ordered_json run_case(const io::Case& c, const mesh::TetMesh& m, const
   // The wall time of the solution (steady start and motion, over every resumed part; not the
   // meshing), whether it completed or failed.
   s["solve_seconds"] = s.value("solve_seconds", 0.0) + base::seconds_since(solve_start);
-  // This process's peak resident memory (the mesh, the flow and the solver's arrays; rank 0's in a
-  // distributed run), over this part of a resumed run.
+  // This process's peak resident memory during the solution (the mesh, the flow and the solver's
+  // arrays, not the mesher's; rank 0's in a distributed run), over this part of a resumed run.
   s["peak_memory_mib"] = peak_rss_mib();
   if (place.root()) io::write_file_atomic(dir + "/summary.json", s.dump(2) + "\n");
   std::cout << "freetrim run: " << s["status"].get<std::string>()

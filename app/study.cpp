@@ -493,6 +493,12 @@ json run_study(const std::string& path, int parallel_override, const std::string
     v << std::setprecision(digits) << r[k].get<double>();
     return v.str();
   };
+  auto whole = [&](const json& r, const char* k) {  // a number of MiB or seconds, without decimals
+    if (!r.contains(k) || !r[k].is_number()) return field(r, k);
+    std::ostringstream v;
+    v << std::fixed << std::setprecision(0) << r[k].get<double>();
+    return v.str();
+  };
   const bool steady_runs = out.value("trim_from", "") == "static";  // (a static mesh study: steady runs)
   int name_width = 28;                                              // the longest run's name and two spaces
   for (const auto& r : rows) name_width = std::max(name_width, int(field(r, "run").size()) + 2);
@@ -525,8 +531,7 @@ json run_study(const std::string& path, int parallel_override, const std::string
     for (const auto& l : out["levels"])
       std::cout << std::setw(16) << field(l, "level") << std::setw(10) << field(l, "cells") << std::setw(10)
                 << shown(l, "min_dihedral_deg", 4) << std::setw(10) << shown(l, "shoulder_edges_along", 3)
-                << std::setw(10) << shown(l, "peak_memory_mib", 4) << std::setw(10)
-                << shown(l, "solve_seconds_per_run", 4)
+                << std::setw(10) << whole(l, "peak_memory_mib") << std::setw(10) << whole(l, "solve_seconds_per_run")
                 << (l.contains("alpha_trim_deg") ? shown(l, "alpha_trim_deg", 8)
                                                  : "- (" + field(l, "why_no_trim") + ")")
                 << "\n";

@@ -102,6 +102,7 @@ TEST(MeshStudy, ALevelsCostIsItsLargestRunsMemoryAndItsMeanSolveTime) {
   runs[0]["peak_memory_mib"] = 180.0, runs[1]["peak_memory_mib"] = 210.5, runs[2]["peak_memory_mib"] = 190.0;
   runs[0]["solve_seconds"] = 60.0, runs[1]["solve_seconds"] = 90.0, runs[2]["solve_seconds"] = 120.0;
   runs[3]["solve_seconds"] = 10.0;  // l2: one run timed, none with its memory (an older summary)
+  runs[4]["solve_seconds"] = 1000.0, runs[4]["status"] = "incomplete";  // unconverged: not a converged angle's time
   const json rows = mesh_study_level_rows(levels, runs, "static");
   EXPECT_EQ(rows[0]["peak_memory_mib"], json(210.5));
   EXPECT_DOUBLE_EQ(rows[0]["solve_seconds_per_run"].get<double>(), 90.0);

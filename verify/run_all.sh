@@ -158,12 +158,12 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   # Four levels that resolve the shoulder, three steady angles each, the longest step: one thread
   # per run, two runs at once (the LU-SGS sweeps are serial).
   step mesh_resolved     "$exe" study cases/study_mesh_resolved.json --out "$out/mesh_resolved" --parallel 2 --json
-  # The same size keys meshed by Gmsh: a second, independent family, and whether the two
-  # families' extrapolated trims agree within their GCIs.
+  # A second, independent family meshed by Gmsh, and whether the two families' extrapolated trims
+  # agree within their GCIs.
   step mesh_gmsh         "$exe" study cases/study_mesh_gmsh.json --out "$out/mesh_gmsh" --parallel 2 --json
   step mesh_families     "$exe" verify mesh-families --studies "$out/mesh_resolved" "$out/mesh_gmsh" --json
-  # A mesh adapted to the first shoulder-resolved level's three flows (at most half the cells of the
-  # third level), its static trim, and whether that reaches the finest uniform level's trim.
+  # A mesh adapted to the three flows of r1, the second shoulder-resolved level (350,000 cells, under
+  # half of the finest level's), its static trim, and whether that reaches the finest uniform level's trim.
   r1="$out/mesh_resolved/steady_machine_level_r1_alpha"
   step adapt             "$exe" adapt "${r1}23" "${r1}24.5" "${r1}26" --cells 350000 --out "$out/adapt" --json
   step adapt_trim        "$exe" study "$out/adapt/study.json" --out "$out/adapt_trim" --parallel 2 --json
