@@ -14,6 +14,8 @@
 #include <sstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <memory>
 
 #include "base/seconds_since.hpp"
 #include "case_geometry.hpp"
@@ -159,7 +161,10 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
 
   // Residual operators: the time of one evaluation, on 1 .. max_threads threads, against the
   // roofline: the time the bytes it streams take at the triad's bandwidth, and its flops as a
-  // fraction of the arithmetic peak.
+  // fraction of the arithmetic peak. The operators are timed in turn, one evaluation each, and
+  // each figure is the median of its evaluations: a change of this machine's speed while the
+  // bench runs (other jobs, another guest on the host) then slows all operators alike and a
+  // passing spike not at all, so that their ratios hold on a busy machine.
   struct Operator {
     const char* name;
     flow::FlowConfig config;
@@ -170,41 +175,60 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
   smooth.smooth_limiter = smooth.local_limiter_epsilon = true;
   const Operator operators[] = {
       {"note", note}, {"venkatakrishnan_face", venkat_face}, {"production", production}, {"production_smooth", smooth}};
+  constexpr size_t kOperators = std::size(operators);
+  std::vector<std::unique_ptr<flow::Residual>> residuals;
+  for (const Operator& op : operators) residuals.push_back(std::make_unique<flow::Residual>(m, op.config));
+  // median_ns[o][t]: the median evaluation of operator o on t threads, in ns per cell.
+  std::vector<std::vector<double>> median_ns(kOperators, std::vector<double>(size_t(max_threads) + 1));
+  std::vector<std::vector<flow::State>> r_one_thread(kOperators);
+  bool identical = true;
+  std::vector<std::vector<double>> samples(kOperators, std::vector<double>(size_t(repeats)));
+  for (int t = 1; t <= max_threads; ++t) {
+    omp_set_num_threads(t);
+    for (size_t o = 0; o < kOperators; ++o) {
+      residuals[o]->evaluate(q, {}, r);  // warm-up, and the residual compared across thread counts
+      if (t == 1)
+        r_one_thread[o] = r;
+      else
+        identical = identical && r_one_thread[o] == r;
+    }
+    for (int i = 0; i < repeats; ++i)
+      for (size_t o = 0; o < kOperators; ++o) {
+        const auto t0 = clock::now();
+        residuals[o]->evaluate(q, {}, r);
+        samples[o][size_t(i)] = seconds_since(t0) * 1e9 / nc;
+      }
+    for (size_t o = 0; o < kOperators; ++o) {
+      std::vector<double>& x = samples[o];
+      std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+      median_ns[o][size_t(t)] = x[x.size() / 2];
+    }
+  }
   std::cout << "  residual         threads  ns/cell  bytes/cell  bound ns/cell  of bound  flops/cell  GFLOP/s  of peak "
                " speed-up  |R|_1\n";
-  bool identical = true;
-  for (const Operator& op : operators) {
-    flow::Residual residual(m, op.config);
+  for (size_t o = 0; o < kOperators; ++o) {
+    const Operator& op = operators[o];
+    flow::Residual& residual = *residuals[o];
     const double bytes = residual.streamed_bytes() / nc;
     const flow::Residual::OperationCount count = residual.operation_count(q);
     const double flops = count.flops / nc;  // (NaN: not counted)
-    double ns1 = 0.0;
+    const double ns1 = median_ns[o][1];
     for (int t = 1; t <= max_threads; ++t) {
-      omp_set_num_threads(t);
-      residual.evaluate(q, {}, r);  // warm-up, and the residual compared across thread counts
-      if (t == 1)
-        r1 = r;
-      else
-        identical = identical && r1 == r;
-      const auto t0 = clock::now();
-      for (int i = 0; i < repeats; ++i) residual.evaluate(q, {}, r);
-      const double ns = seconds_since(t0) * 1e9 / repeats / nc;
+      const double x = median_ns[o][size_t(t)];
       const double bound = bytes / bandwidth[t] * 1e9;
-      if (t == 1) ns1 = ns;
       const std::string key = std::string(op.name) + "_" + std::to_string(t) + "t";
-      out["ns_per_cell_residual_" + key] = ns;
+      out["ns_per_cell_residual_" + key] = x;
       out["bound_ns_per_cell_" + key] = bound;
       std::printf("  %-20s %d %10.1f %10.0f %12.1f %9.2f %11.0f %8.2f %8.2f %9.2f  %.17g\n", t == 1 ? op.name : "", t,
-                  ns, bytes, bound, bound / ns, flops, flops / ns, flops / ns * 1e9 / peak[t], ns1 / ns, l1_norm(r));
+                  x, bytes, bound, bound / x, flops, flops / x, flops / x * 1e9 / peak[t], ns1 / x,
+                  l1_norm(r_one_thread[o]));
     }
     out["bytes_per_cell_residual_" + std::string(op.name)] = bytes;
     if (std::isfinite(flops)) out["flops_per_cell_residual_" + std::string(op.name)] = flops;
     if (op.config.scheme != flow::FluxScheme::StegerWarming)
       out["van_leer_sides_" + std::string(op.name)] = {
           {"subsonic", count.subsonic_sides}, {"supersonic", count.supersonic_sides}, {"zero", count.zero_sides}};
-    if (max_threads >= 2)
-      out["speedup_2t_" + std::string(op.name)] =
-          ns1 / out["ns_per_cell_residual_" + std::string(op.name) + "_2t"].get<double>();
+    if (max_threads >= 2) out["speedup_2t_" + std::string(op.name)] = ns1 / median_ns[o][2];
   }
   out["identical_across_threads"] = identical;
   std::cout << (identical ? "  residuals identical bit for bit across thread counts\n"

@@ -384,7 +384,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   bench->add_option("--level", bench_level, "Capsule mesh level")->check(CLI::IsMember({"coarse", "medium", "fine"}));
   bench->add_option("--threads", bench_threads, "Measure on 1 .. N OpenMP threads")->check(CLI::Range(1, 64));
-  bench->add_option("--repeats", bench_repeats, "Residual evaluations timed per thread count")
+  bench
+      ->add_option(
+          "--repeats", bench_repeats,
+          "Residual evaluations timed per operator and thread count (the operators in turn; the median is printed)")
       ->check(CLI::Range(1, 100000));
   long bench_iterations = 20;
   bench

@@ -38,6 +38,7 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
   set_computed_cells(mesh.n_cells(), mesh.n_cells(), mesh.n_nodes());
   cell_neighbour_.resize(size_t(mesh.n_cells()));
   face_sign_.resize(size_t(mesh.n_cells()));
+  cell_side_.resize(size_t(mesh.n_cells()));
   for (mesh::Index c = 0; c < mesh.n_cells(); ++c)
     for (int k = 0; k < 4; ++k) {
       const mesh::Index f = mesh.cell_faces[c][k];
@@ -46,6 +47,7 @@ Residual::Residual(const mesh::TetMesh& mesh, FlowConfig config)
       const mesh::Index j = owner ? mesh.face_neighbour[f] : mesh.face_owner[f];
       cell_neighbour_[c][k] = j >= 0 ? j : -1 - f;
       face_sign_[c][k] = owner ? 1.0 : -1.0;
+      cell_side_[c][k] = 2 * f + (owner ? 0 : 1);
     }
   set_order(config_.order);
   {
@@ -144,7 +146,7 @@ void Residual::set_order(int order) {
   if (order == 2) {
     cell_w_.resize(size_t(mesh_.n_cells()));
     fade_.resize(size_t(mesh_.n_cells()));
-    if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells())), cell_face_w_.resize(size_t(mesh_.n_cells()));
+    if (config_.cell_limiter) cell_phi_.resize(size_t(mesh_.n_cells())), side_w_.resize(2 * size_t(mesh_.n_faces()));
     node_w_.resize(size_t(mesh_.n_nodes())), node_mean_.resize(size_t(mesh_.n_cells()));
   }
 }
@@ -274,8 +276,10 @@ void Residual::store_cell_limited(mesh::Index c, const PrimitiveArray& phi,
   if (freeze_state_ == Freeze::Recording) cell_phi_[c] = phi;  // (read by face_value_any only)
   const PrimitiveArray& wc = cell_w_[c];
   const double fade = fade_[c];
-  for (int k = 0; k < 4; ++k)
-    for (int v = 0; v < 5; ++v) cell_face_w_[c][k][v] = wc[v] + fade * (phi[v] * delta[k][v]);
+  for (int k = 0; k < 4; ++k) {
+    PrimitiveArray& out = side_w_[size_t(cell_side_[c][k])];
+    for (int v = 0; v < 5; ++v) out[v] = wc[v] + fade * (phi[v] * delta[k][v]);
+  }
 }
 
 void Residual::limit_cells_smooth() {
@@ -344,7 +348,7 @@ template <Residual::FaceMode kMode>
 inline PrimitiveArray Residual::face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f,
                                            int side) const {
   if constexpr (kMode == FaceMode::CellLimited) {
-    return cell_face_w_[c][k];  // limit_cells
+    return side_w_[2 * size_t(f) + side];  // limit_cells
   } else if constexpr (kMode == FaceMode::Generic) {
     return face_value_any(c, k, w_other, f, side);
   } else {  // face scope, component by component, live: eqs. (10)-(12) or Venkatakrishnan's form
@@ -369,7 +373,7 @@ PrimitiveArray Residual::face_value_any(mesh::Index c, int k, const PrimitiveArr
       const PrimitiveArray delta = increments(c, k);
       for (int v = 0; v < 5; ++v) phi_[2 * size_t(f) + side][v] = delta[v] != 0.0 ? float(cell_phi_[c][v]) : 1.0f;
     }
-    return cell_face_w_[c][k];  // limit_cells
+    return side_w_[2 * size_t(f) + side];  // limit_cells
   }
   const PrimitiveArray& wc = cell_w_[c];
   const double fade = fade_[c];
@@ -562,9 +566,9 @@ double Residual::streamed_bytes() const {
   const bool cell_scope = config_.cell_limiter && config_.limiter != Limiter::None;
   if (cell_scope) {
     // limit_cells: cell values, faces, neighbours, nodes, node values, fade, volume in; the four
-    // face values out; the face loop reads those.
+    // face values out (per face side), with their sides' indices; the face loop reads those.
     bytes += cell_values + nc * 4 * kIndex + nf * 2 * kIndex + nc * 4 * kIndex + node_values + 2 * nc * sizeof(double);
-    bytes += 2 * 4 * cell_values;
+    bytes += nc * 4 * kIndex + 2 * 2 * nf * sizeof(PrimitiveArray);
   } else {
     bytes += nc * 4 * kIndex + node_values + cell_values;  // the nodes' means: cell nodes, node values in, means out
     bytes += cell_values + nc * 4 * kIndex + node_values + nc * sizeof(double);     // the face loop: means, nodes, fade

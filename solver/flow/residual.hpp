@@ -285,9 +285,12 @@ class Residual {
   std::array<double, 5> scale_{};         // the free stream's s_v (FlowConfig::local_limiter_epsilon)
   std::vector<double> fade_;              // per cell: the reconstruction's fade factor (see kFadeFull)
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor (recording)
-  // ... and the cell's four limited, faded face values (its local faces' order), written by the
-  // cell loop that has the increments at hand, so that the face loop only reads them.
-  std::vector<std::array<PrimitiveArray, 4>> cell_face_w_;
+  // ... and the cells' limited, faded face values, per face side (2 f for the owner's, 2 f + 1
+  // for the neighbour's), written by the cell loop that has the increments at hand: the face
+  // loop then reads them in its own order, one stream, where per cell its neighbours' values
+  // were a cache miss a face.
+  std::vector<PrimitiveArray> side_w_;
+  std::vector<std::array<mesh::Index, 4>> cell_side_;  // per cell and local face: its side's index in side_w_
   void store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta);
   // The unlimited increments of eq. (9) of cell c on its local face k, all five variables, from
   // the cell's node_mean_ and the node opposite the face.
@@ -304,7 +307,7 @@ class Residual {
   static Vec3 velocity_difference(const PrimitiveArray& w, const PrimitiveArray& minus) {
     return {w[1] - minus[1], w[2] - minus[2], w[3] - minus[3]};
   }
-  void limit_cells();  // cell_phi_ and cell_face_w_ from cell_w_ and node_w_
+  void limit_cells();  // cell_phi_ and side_w_ from cell_w_ and node_w_
   template <bool kVector, bool kVenkatakrishnan>
   void limit_cells_sharp();                        // limit_cells for one setting (no flag tested inside the loop)
   void limit_cells_smooth();                       // the same with FlowConfig::smooth_limiter's switches
