@@ -112,3 +112,22 @@ TEST(Steady, NewtonKrylovConvergesToMachineLevel) {
   EXPECT_EQ(nk2.stopped_by, "residual");
   EXPECT_GE(nk2.residual_drop_orders, 10.0);
 }
+
+// Where the limiter is to be frozen, Newton's steps wait for the freeze however far the residual
+// has fallen before it (a limiter that switches under the steps stalls them), and then converge.
+TEST(Steady, NewtonStepsWaitForTheLimitersFreeze) {
+  const std::string second =
+      R"("order": 2, "limiter": "venkatakrishnan", "limiter_scope": "cell", "velocity_limiting": "vector")";
+  std::vector<flow::State> q;
+  const run::SteadyResult nk = solve_case(R"("solver": "newton", "residual_orders": 10, "first_order_iterations": 50,
+      "newton_after_orders": 1, "freeze_limiter_after": 120)",
+                                          second, q);
+  long first_newton = 0;
+  for (const auto& h : nk.history)
+    if (h.linear_iterations > 0 && first_newton == 0) first_newton = h.iteration;
+  std::cout << "first Newton step at iteration " << first_newton << " of " << nk.iterations << ", "
+            << nk.residual_drop_orders << " orders\n";
+  EXPECT_GT(first_newton, 120);  // (the residual had fallen 1 order long before)
+  EXPECT_EQ(nk.stopped_by, "residual");
+  EXPECT_GE(nk.residual_drop_orders, 10.0);
+}

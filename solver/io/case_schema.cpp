@@ -380,7 +380,8 @@ std::vector<SchemaKey> build() {
            "rk4"),
       num("steady.newton_after_orders", at(&C::steady, &C::Steady::newton_after_orders), 2.0, 0, 16,
           "steady.solver newton: LU-SGS iterations until the density residual has fallen this many "
-          "orders (at second order, the limiter not being frozen in that iteration), Newton steps after"),
+          "orders (at second order, the limiter not being frozen in that iteration, and, where "
+          "steady.freeze_limiter_after is set, not before the limiter is frozen), Newton steps after"),
       integer("steady.linear_iterations", at(&C::steady, &C::Steady::linear_iterations), 60, 1, 100000,
               "steady.solver newton: most GMRES iterations of a Newton step"),
       num("steady.linear_tolerance", at(&C::steady, &C::Steady::linear_tolerance), 0.01, 0, 1,

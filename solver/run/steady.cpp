@@ -130,7 +130,11 @@ SteadyResult solve_steady(flow::Residual& residual, std::vector<flow::State>& q,
         r = rms_density_residual(m, r_lu, dist);
       }
       const bool second_order = residual.config().order == order && !residual.limiter_recording();
-      if (newton && !newton_on && second_order && it > 0 && std::log10(r_first / r) >= c.steady.newton_after_orders)
+      // Newton's steps need an operator that stays put: where the limiter is to be frozen, they
+      // wait for the freeze (a limiter switching under the steps stalls them).
+      const bool freeze_waited = order == 1 || c.steady.freeze_limiter_after <= 0 || residual.limiter_frozen();
+      if (newton && !newton_on && second_order && freeze_waited && it > 0 &&
+          std::log10(r_first / r) >= c.steady.newton_after_orders)
         newton_on = true, r_newton_start = r;
       if (newton_on) {
         // Switched evolution relaxation: the CFL number grows as the residual falls.
