@@ -119,7 +119,7 @@ nlohmann::ordered_json run_bench(const std::string& level, int max_threads, int 
   flow::FlowConfig production = run::flow_config_from_case(production_case);
   production.order = 2;
   // A realistic state: 100 first-order iterations from the free stream (bow shock forming).
-  std::vector<flow::State> q(size_t(m.n_cells()), note.free_stream.state()), r(q.size()), r1(q.size());
+  std::vector<flow::State> q(size_t(m.n_cells()), note.free_stream.state()), r(q.size());
   std::vector<double> lambda(q.size()), dt(q.size());
   {
     flow::Residual first(m, note);

@@ -287,8 +287,8 @@ class Residual {
   std::vector<PrimitiveArray> cell_phi_;  // FlowConfig::cell_limiter: per cell, the limiter's factor (recording)
   // ... and the cells' limited, faded face values, per face side (2 f for the owner's, 2 f + 1
   // for the neighbour's), written by the cell loop that has the increments at hand: the face
-  // loop then reads them in its own order, one stream, where per cell its neighbours' values
-  // were a cache miss a face.
+  // loop reads them in its own order, one stream (stored per cell, the neighbour's value would
+  // be a cache miss a face).
   std::vector<PrimitiveArray> side_w_;
   std::vector<std::array<mesh::Index, 4>> cell_side_;  // per cell and local face: its side's index in side_w_
   void store_cell_limited(mesh::Index c, const PrimitiveArray& phi, const std::array<PrimitiveArray, 4>& delta);
