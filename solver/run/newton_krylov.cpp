@@ -29,7 +29,7 @@ class Operator : public Eigen::EigenBase<Operator> {
   using RealScalar = double;
   using StorageIndex = int;
   enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
-  Operator(NewtonKrylov& nk, Eigen::Index n) : nk_(&nk), n_(n) {}
+  Operator(NewtonKrylov& nk, Eigen::Index n) : nk_(&nk), n_(n), in_(n), out_(n) {}
   Eigen::Index rows() const { return n_; }
   Eigen::Index cols() const { return n_; }
   template <typename Rhs>
@@ -37,10 +37,15 @@ class Operator : public Eigen::EigenBase<Operator> {
     return Eigen::Product<Operator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
   }
   NewtonKrylov& newton() const { return *nk_; }
+  // One product's input and output, allocated once for the whole GMRES solve (GMRES hands the
+  // product an expression, not always contiguous storage).
+  Eigen::VectorXd& in() const { return in_; }
+  Eigen::VectorXd& out() const { return out_; }
 
  private:
   NewtonKrylov* nk_;
   Eigen::Index n_;
+  mutable Eigen::VectorXd in_, out_;
 };
 
 // Eigen's preconditioner interface; solve(b) is one LU-SGS sweep.
@@ -61,17 +66,19 @@ class Preconditioner {
     op_ = &m;
     return *this;
   }
+  // The result lives in the preconditioner until the next solve: GMRES copies it at once.
   template <typename Rhs>
-  Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const {
-    const Eigen::VectorXd in = b;
-    Eigen::VectorXd out(in.size());
-    op_->newton().precondition(in.data(), out.data());
-    return out;
+  const Eigen::VectorXd& solve(const Eigen::MatrixBase<Rhs>& b) const {
+    in_ = b;  // sized once: no allocation after the first sweep
+    out_.resize(in_.size());
+    op_->newton().precondition(in_.data(), out_.data());
+    return out_;
   }
   Eigen::ComputationInfo info() { return Eigen::Success; }
 
  private:
   const Operator* op_ = nullptr;
+  mutable Eigen::VectorXd in_, out_;
 };
 }  // namespace
 }  // namespace ft::run
@@ -82,10 +89,9 @@ struct generic_product_impl<ft::run::Operator, Rhs, SparseShape, DenseShape, Gem
     : generic_product_impl_base<ft::run::Operator, Rhs, generic_product_impl<ft::run::Operator, Rhs>> {
   template <typename Dest>
   static void scaleAndAddTo(Dest& dst, const ft::run::Operator& op, const Rhs& rhs, const double& alpha) {
-    const Eigen::VectorXd v = rhs;
-    Eigen::VectorXd out(v.size());
-    op.newton().apply(v.data(), out.data());
-    dst += alpha * out;
+    op.in() = rhs;
+    op.newton().apply(op.in().data(), op.out().data());
+    dst += alpha * op.out();
   }
 };
 }  // namespace Eigen::internal
@@ -99,9 +105,9 @@ double* flat(std::vector<flow::State>& v) { return v.data()->data(); }
 }  // namespace
 
 void NewtonKrylov::apply(const double* v, double* out) {
-  const size_t n = 5 * q_->size();
-  double v_norm = 0;
-  for (size_t i = 0; i < n; ++i) v_norm += v[i] * v[i];
+  const long n = long(5 * q_->size());
+  double v_norm = 0;  // in one order, whatever the threads: the same bits on any thread count
+  for (long i = 0; i < n; ++i) v_norm += v[i] * v[i];
   v_norm = std::sqrt(v_norm);
   if (v_norm == 0.0) {
     std::fill(out, out + n, 0.0);
@@ -110,12 +116,14 @@ void NewtonKrylov::apply(const double* v, double* out) {
   const double eps = std::sqrt((1.0 + q_norm_) * std::numeric_limits<double>::epsilon()) / v_norm;
   const double* q = flat(*q_);
   double* qp = flat(q_perturbed_);
-  for (size_t i = 0; i < n; ++i) qp[i] = q[i] + eps * v[i];
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) qp[i] = q[i] + eps * v[i];
   residual_.evaluate(q_perturbed_, {}, r_perturbed_);
   const double* r = flat(*r_);
   const double* rp = flat(r_perturbed_);
   const auto& lambda = lu_.lambda_sums();
-  for (size_t i = 0; i < n; ++i) out[i] = lambda[i / 5] / cfl_ * v[i] + (rp[i] - r[i]) / eps;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) out[i] = lambda[i / 5] / cfl_ * v[i] + (rp[i] - r[i]) / eps;
 }
 
 void NewtonKrylov::precondition(const double* b, double* out) {
@@ -123,7 +131,9 @@ void NewtonKrylov::precondition(const double* b, double* out) {
   // LU-SGS solves M dq = -r_star: with r_star = b, M^-1 b = -dq.
   lu_.solve(*q_, b_, {}, residual_.mesh().volume, 0.0, cfl_, x_);
   const double* x = flat(x_);
-  for (size_t i = 0; i < 5 * q_->size(); ++i) out[i] = -x[i];
+  const long n = long(5 * q_->size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) out[i] = -x[i];
 }
 
 NewtonStep NewtonKrylov::step(const std::vector<flow::State>& q, const std::vector<flow::State>& r, double cfl,
