@@ -246,7 +246,9 @@ pid_t launch(const std::string& exe, const Member& m, bool resume, bool force, l
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  execv(exe.c_str(), argv.data());
+  // The study's own binary through /proc/self/exe (the fork's is the parent's), not the file at
+  // its path: a rebuild during a long study must not give its later members another program.
+  execv("/proc/self/exe", argv.data());
   std::perror("study: exec freetrim");
   _exit(127);
 }

@@ -200,6 +200,18 @@ check "report of a study" "$exe" report "$work/study"
 links_resolve "$work/study" 1
 "$exe" study "$work/study.json" --out "$work/study" >"$work/study_again.log" 2>&1
 check "study: a second call keeps finished runs" grep -q "base_alpha10: done before" "$work/study_again.log"
+# Every member runs the study's own binary, even when the file it was started from is replaced
+# during the study (a rebuild): the later members would otherwise run another program.
+cp "$exe" "$work/ft_copy"
+echo "{ \"kind\": \"initial_angle\", \"base_case\": \"$work/study_base.json\", \"initial_angles_deg\": [10, 20, 30], \"parallel\": 1, \"max_steps\": 4,
+        \"overrides\": { \"steady\": { \"max_iterations\": 12 } } }" >"$work/study_swap.json"
+"$work/ft_copy" study "$work/study_swap.json" --out "$work/study_swap" >"$work/study_swap.log" 2>&1 &
+swap_pid=$!
+for _ in $(seq 1 600); do [ -f "$work/study_swap/base_alpha10/run.log" ] && break; sleep 0.05; done
+rm -f "$work/ft_copy" && printf '#!/bin/sh\nexit 99\n' >"$work/ft_copy" && chmod +x "$work/ft_copy"
+wait "$swap_pid"
+check "study: the members run the study's binary after its file is replaced" \
+  test "$(grep -c 'base_alpha[0-9]*: exit 0' "$work/study_swap.log")" = 3
 # The report of a verification folder (results written by hand: the report's logic, not the
 # programs'): a failed check and a log without a result are FAILED in the table and in
 # summary.json, the study's own report is linked and its pictures shown, and the summary exits 1.
