@@ -69,16 +69,17 @@ class Preconditioner {
   // The result lives in the preconditioner until the next solve: GMRES copies it at once.
   template <typename Rhs>
   const Eigen::VectorXd& solve(const Eigen::MatrixBase<Rhs>& b) const {
-    in_ = b;  // sized once: no allocation after the first sweep
-    out_.resize(in_.size());
-    op_->newton().precondition(in_.data(), out_.data());
+    NewtonKrylov& nk = op_->newton();
+    Eigen::Map<Eigen::VectorXd>(nk.preconditioner_input(), b.size()) = b;
+    out_.resize(b.size());  // sized once: no allocation after the first sweep
+    nk.precondition(out_.data());
     return out_;
   }
   Eigen::ComputationInfo info() { return Eigen::Success; }
 
  private:
   const Operator* op_ = nullptr;
-  mutable Eigen::VectorXd in_, out_;
+  mutable Eigen::VectorXd out_;
 };
 }  // namespace
 }  // namespace ft::run
@@ -126,8 +127,9 @@ void NewtonKrylov::apply(const double* v, double* out) {
   for (long i = 0; i < n; ++i) out[i] = lambda[i / 5] / cfl_ * v[i] + (rp[i] - r[i]) / eps;
 }
 
-void NewtonKrylov::precondition(const double* b, double* out) {
-  std::copy(b, b + 5 * q_->size(), flat(b_));
+double* NewtonKrylov::preconditioner_input() { return flat(b_); }
+
+void NewtonKrylov::precondition(double* out) {
   // LU-SGS solves M dq = -r_star: with r_star = b, M^-1 b = -dq.
   lu_.solve(*q_, b_, {}, residual_.mesh().volume, 0.0, cfl_, x_);
   const double* x = flat(x_);

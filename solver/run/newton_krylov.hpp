@@ -31,8 +31,11 @@ class NewtonKrylov {
                   int max_linear, std::vector<flow::State>& dq);
 
   // The operator's parts, for GMRES (newton_krylov.cpp).
-  void apply(const double* v, double* out);         // (V / dtau + dR/dQ) v
-  void precondition(const double* b, double* out);  // one LU-SGS sweep: about (...)^-1 b
+  void apply(const double* v, double* out);  // (V / dtau + dR/dQ) v
+  // One LU-SGS sweep, out = about (...)^-1 b, for the b written to preconditioner_input() (5 N
+  // doubles: the sweep reads them where they are written).
+  double* preconditioner_input();
+  void precondition(double* out);
 
  private:
   flow::Residual& residual_;
