@@ -143,6 +143,30 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   // meshes another field a little more or less densely (Gmsh's curvature sizing near the body),
   // so the target is corrected by the count obtained, up to three meshings.
   const std::vector<double> lambda = meshgen::node_hessian(m, scalars);
+  if (a.body_faces > 0) {
+    // The body's own sizes, from the wall pressure of every flow (meshgen::body_sizes).
+    std::vector<std::vector<double>> pressures;
+    for (const SteadyRun& r : runs) {
+      std::vector<double> f(size_t(m.n_cells()));
+      for (size_t i = 0; i < f.size(); ++i) f[i] = scalar("pressure", gas, r.q[i]);
+      pressures.push_back(std::move(f));
+    }
+    const meshgen::BodySizes wall =
+        meshgen::body_sizes(m, meshgen::node_hessian(m, pressures), made_with, a.body_faces, opt.min_size);
+    double wall_min = std::numeric_limits<double>::infinity();
+    for (double h : wall.node_size) wall_min = std::min(wall_min, h);
+    std::cout << "body: " << std::lround(wall.expected_faces) << " faces expected (asked " << std::lround(a.body_faces)
+              << ", the background has " << wall.background_faces << "), " << wall.nodes_refined
+              << " of its nodes below the background's bound, the smallest size " << wall_min << " D\n";
+    out["body_faces"] = a.body_faces;
+    out["body"] = {{"variable", "pressure"},
+                   {"expected_faces", wall.expected_faces},
+                   {"background_faces", wall.background_faces},
+                   {"calibration", wall.calibration},
+                   {"nodes_refined", wall.nodes_refined},
+                   {"size_min", wall_min}};
+    opt.node_bound = wall.node_size;
+  }
   double goal = a.cells;
   for (int attempt = 1;; ++attempt) {
     opt.target_cells = goal;
@@ -177,7 +201,18 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
     made["cells"] = cells;
     made["min_dihedral_deg"] = step.summary["min_dihedral_deg"];
     out["attempts"].push_back(made);
-    if (std::abs(cells / a.cells - 1) <= 0.05 || attempt == 3) {
+    // The cap (the background's bound unless --coarsen) and the body's sizes graded into the
+    // volume set a floor on the count that no scale of the volume's indicator lowers: a goal
+    // below it cannot be met by meshing again.
+    const bool at_floor = sizes.expected_cells > 1.05 * goal;
+    if (at_floor)
+      std::cout << "warning: the field at its coarsest gives about " << std::lround(sizes.expected_cells)
+                << " cells, more than the goal"
+                << (a.body_faces > 0 ? " (the body's sizes; fewer --body-faces give fewer)"
+                    : !opt.coarsen   ? " (the background's bound; --coarsen lets the field coarsen)"
+                                     : "")
+                << "\n";
+    if (std::abs(cells / a.cells - 1) <= 0.05 || attempt == 3 || at_floor) {
       out["size_field"] = field_path;
       out["case"] = case_path;
       out["mesh"] = step.summary;

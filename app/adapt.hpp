@@ -22,6 +22,7 @@ struct AdaptArgs {
   double min_size = 0, max_size = 0;  // 0: a quarter of the background's smallest bound / its largest
   double gradation = 0;               // 0: the case's mesh.growth
   bool coarsen = false;               // false: no size above the background's bound
+  double body_faces = 0;              // > 0: the body's triangles, sized by the wall pressure (body_sizes)
   std::string out;
 };
 

@@ -361,6 +361,11 @@ int main(int argc, char** argv) {
       ->add_option("--gradation", adapt_args.gradation,
                    "Largest growth of the size per unit length along an edge (default: the case's mesh.growth)")
       ->check(CLI::PositiveNumber);
+  adapt
+      ->add_option("--body-faces", adapt_args.body_faces,
+                   "Triangles the body's surface should have, sized by the wall pressure's interpolation "
+                   "error (default: the body as the volume's indicator leaves it)")
+      ->check(CLI::PositiveNumber);
   adapt->add_flag("--coarsen", adapt_args.coarsen,
                   "Let the field coarsen the mesh where the flow is smooth (default: sizes at most the "
                   "background's, which the flow refines)");

@@ -107,6 +107,8 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& la
         "adaptation: the target cells, the sizes and the gradation must be positive, "
         "with min_size <= max_size");
   const size_t nn = size_t(m.n_nodes()), nc = size_t(m.n_cells());
+  if (!opt.node_bound.empty() && opt.node_bound.size() != nn)
+    throw std::invalid_argument("adaptation: the node bound has not one value per node");
   AdaptedSizes out;
   double bound_integral = 0;
   for (size_t c = 0; c < nc; ++c) bound_integral += m.volume[c] / std::pow(made_with[c], 3);
@@ -145,6 +147,8 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& la
   auto sizes_for = [&](double s) {
     // The flow's sizes graded, then capped (the cap, a mesher's size field, has its own grading).
     for (size_t n = 0; n < nn; ++n) h[n] = std::clamp(s * shape[n], opt.min_size, opt.max_size);
+    if (!opt.node_bound.empty())
+      for (size_t n = 0; n < nn; ++n) h[n] = std::min(h[n], opt.node_bound[n]);
     grade(m, offset, adjacent, length, opt.gradation, h);
     for (size_t n = 0; n < nn; ++n) h[n] = std::min(h[n], cap[n]);
     double integral = 0;
@@ -173,8 +177,70 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& la
     const double raw = std::exp(s) * shape[n];
     out.nodes_at_min += raw <= opt.min_size;
     out.nodes_at_max += raw >= cap[n];
-    out.nodes_graded += h[n] < std::min(std::clamp(raw, opt.min_size, opt.max_size), cap[n]);
+    const double bound = opt.node_bound.empty() ? cap[n] : std::min(cap[n], opt.node_bound[n]);
+    out.nodes_graded += h[n] < std::min(std::clamp(raw, opt.min_size, opt.max_size), bound);
   }
+  out.node_size = h;
+  return out;
+}
+
+BodySizes body_sizes(const mesh::TetMesh& m, const std::vector<double>& lambda, const std::vector<double>& made_with,
+                     double target_faces, double min_size) {
+  if (!(target_faces > 0) || !(min_size > 0))
+    throw std::invalid_argument("adaptation: the body's faces and the smallest size must be positive");
+  const size_t nn = size_t(m.n_nodes());
+  if (lambda.size() != nn || made_with.size() != size_t(m.n_cells()))
+    throw std::invalid_argument("adaptation: the body's indicator has not one value per node");
+  const std::vector<double> cap = cell_to_node_average(m, made_with);
+  std::vector<mesh::Index> faces;  // the body's boundary faces
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
+    if (m.boundary_tag[size_t(f - m.n_interior_faces)] == mesh::kBody) faces.push_back(f);
+  if (faces.empty()) throw std::invalid_argument("adaptation: the mesh has no body faces");
+  BodySizes out;
+  out.background_faces = long(faces.size());
+  // The integral over the body of h^-2 with h linear on each face: the mean of its nodes' h^-2.
+  auto integral = [&](const std::vector<double>& h) {
+    double sum = 0;
+    for (mesh::Index f : faces) {
+      double mean = 0;
+      for (mesh::Index n : m.face_nodes[size_t(f)]) mean += 1.0 / (3 * h[size_t(n)] * h[size_t(n)]);
+      sum += m.face_area[size_t(f)].norm() * mean;
+    }
+    return sum;
+  };
+  out.calibration = double(faces.size()) / integral(cap);
+  std::vector<char> on_body(nn, 0);
+  for (mesh::Index f : faces)
+    for (mesh::Index n : m.face_nodes[size_t(f)]) on_body[size_t(n)] = 1;
+  std::vector<double> h(nn, std::numeric_limits<double>::infinity());
+  auto sizes_for = [&](double c) {  // c: the size where lambda is 1
+    for (size_t n = 0; n < nn; ++n)
+      if (on_body[n])
+        h[n] = std::clamp(lambda[n] > 0 ? c / std::sqrt(lambda[n]) : cap[n], std::min(min_size, cap[n]), cap[n]);
+    return out.calibration * integral(h);
+  };
+  // Bisection in log c between "every node at the smallest size" and "every node at its cap".
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t n = 0; n < nn; ++n)
+    if (on_body[n] && lambda[n] > 0)
+      lo = std::min(lo, std::log(std::min(min_size, cap[n]) * std::sqrt(lambda[n]))),
+      hi = std::max(hi, std::log(cap[n] * std::sqrt(lambda[n])));
+  if (!(lo <= hi)) lo = hi = 0;  // no node with a curvature: nothing to refine
+  double c = hi;
+  if (sizes_for(std::exp(hi)) < target_faces) {
+    if (sizes_for(std::exp(lo)) <= target_faces) {
+      c = lo;
+    } else {
+      for (int it = 0; it < 60; ++it) {
+        c = 0.5 * (lo + hi);
+        const double n = sizes_for(std::exp(c));
+        if (std::abs(n / target_faces - 1) < 1e-4) break;
+        (n > target_faces ? lo : hi) = c;
+      }
+    }
+  }
+  out.expected_faces = sizes_for(std::exp(c));
+  for (size_t n = 0; n < nn; ++n) out.nodes_refined += on_body[n] && h[n] < cap[n];
   out.node_size = h;
   return out;
 }

@@ -33,7 +33,26 @@ struct AdaptationOptions {
   double min_size = 0, max_size = 0;
   double gradation = 0.2;
   bool coarsen = false;  // false: h <= the background's bound (made_with) at every node
+  // Per node, a further bound applied before the grading (empty: none), e.g. body_sizes' on the
+  // body: the grading carries it into the volume, and the cell count includes what it adds.
+  std::vector<double> node_bound;
 };
+
+// Sizes on the body's surface from the interpolation error of a wall scalar (the pressure: what
+// the force and the moment integrate). The volume's indicator cannot place them: a captured
+// shock's Hessian grows as 1/h^2 and takes any cell budget, while the trim follows the shoulder's
+// resolution (docs/findings/2026-12-25-adaptation-leaves-the-shoulder.md). Equidistributed on the
+// body's nodes (L^infinity): h = c lambda^(-1/2), lambda the scalar's Hessian magnitude there,
+// clipped to [min_size, the background's bound], with c such that the body is expected to have
+// target_faces triangles: faces ~ calibration * integral over the body of h^-2, calibrated on the
+// background's own body faces against its bound.
+struct BodySizes {
+  std::vector<double> node_size;  // per node; infinite off the body
+  double expected_faces = 0, calibration = 0;
+  long background_faces = 0, nodes_refined = 0;  // body nodes below the background's bound
+};
+BodySizes body_sizes(const mesh::TetMesh& m, const std::vector<double>& lambda, const std::vector<double>& made_with,
+                     double target_faces, double min_size);
 
 struct AdaptedSizes {
   std::vector<double> node_size;

@@ -1,6 +1,7 @@
 // Solution-adaptive sizing (meshgen/adaptation.hpp) and the size field the mesher follows
 // (meshgen/size_field.hpp), on box meshes: interpolation, file round trip, the recovered
-// Hessian, the target count, the bounds and the grading; and the case key's errors.
+// Hessian, the target count, the bounds and the grading, the body's sizes from a wall scalar;
+// and the case key's errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,6 +117,53 @@ TEST(Adaptation, SizesMeetTheTargetCountTheBoundsTheGradingAndTheCap) {
       EXPECT_LE(std::abs(a - b), opt.gradation * l + 1e-12);
     }
   }
+}
+
+TEST(Adaptation, BodySizesMeetTheFaceTargetWhereTheWallScalarBendsAndStayOffTheRest) {
+  // The face z = 0 is the body; the wall scalar bends across the band 0.3 < x < 0.7 there (a
+  // shoulder's expansion) and is all but flat elsewhere.
+  mesh::BoxMeshSpec spec;
+  spec.nx = spec.ny = spec.nz = 14;
+  spec.perturbation = 0.2;
+  spec.tag = [](const mesh::Vec3& c) { return int32_t(c.z() < 1e-9 ? mesh::kBody : mesh::kFarField); };
+  const mesh::TetMesh m = mesh::TetMesh::build(mesh::box_mesh(spec), "box", false);
+  std::vector<double> wall, made_with(size_t(m.n_cells()), 0.08);
+  for (const auto& c : m.cell_centroid) wall.push_back(std::tanh((c.x() - 0.5) / 0.08) + 0.1 * c.y());
+  const std::vector<double> lambda = meshgen::node_hessian(m, {wall});
+  const double min_size = 0.01, target = 3.0;
+  long background = 0;
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f)
+    background += m.boundary_tag[size_t(f - m.n_interior_faces)] == mesh::kBody;
+  const auto b = meshgen::body_sizes(m, lambda, made_with, target * double(background), min_size);
+  EXPECT_EQ(b.background_faces, background);
+  EXPECT_NEAR(b.expected_faces / (target * double(background)), 1.0, 1e-3);
+  double in_band = 1e9, away = 0;
+  long on_body = 0;
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) {
+    const double h = b.node_size[size_t(n)];
+    const auto& x = m.x[size_t(n)];
+    if (x.z() > 1e-9) {
+      EXPECT_TRUE(std::isinf(h)) << "a node off the body has a body size: " << x.transpose();
+      continue;
+    }
+    ++on_body;
+    EXPECT_GE(h, min_size - 1e-15);
+    EXPECT_LE(h, 0.08 + 1e-15);  // never above the background's bound
+    if (std::abs(x.x() - 0.5) < 0.15) in_band = std::min(in_band, h);
+    if (x.x() < 0.15 || x.x() > 0.85) away = std::max(away, h);
+  }
+  EXPECT_GT(on_body, 100);
+  EXPECT_LT(in_band, 0.5 * away) << "the band where the wall scalar bends is not refined more than the flat parts";
+  // No more faces than the background has: nothing to refine (the count's negative control).
+  const auto none = meshgen::body_sizes(m, lambda, made_with, 0.5 * double(background), min_size);
+  EXPECT_EQ(none.nodes_refined, 0);
+  // hessian_sizes' node bound carries the body's sizes into the volume through the grading.
+  meshgen::AdaptationOptions opt;
+  opt.target_cells = 1.0;  // the volume's own indicator asks for nothing
+  opt.min_size = min_size, opt.max_size = 0.08, opt.gradation = 0.3, opt.node_bound = b.node_size;
+  const auto v = meshgen::hessian_sizes(m, std::vector<double>(size_t(m.n_nodes()), 0.0), made_with, opt);
+  for (mesh::Index n = 0; n < m.n_nodes(); ++n) EXPECT_LE(v.node_size[size_t(n)], b.node_size[size_t(n)] + 1e-15);
+  EXPECT_GT(v.nodes_graded, 0);
 }
 
 TEST(Adaptation, TheSizeFieldKeyNamesItselfAndItsFile) {
