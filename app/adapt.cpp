@@ -106,7 +106,9 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   opt.error_norm = a.error_norm > 0 ? a.error_norm : std::numeric_limits<double>::infinity();
   opt.min_size = a.min_size > 0 ? a.min_size : 0.25 * smallest;
   opt.max_size = a.max_size > 0 ? a.max_size : largest;
-  opt.gradation = a.gradation > 0 ? a.gradation : first.c.mesh.growth;
+  // The background's own grading away from the wall: its sizes grow by scale * growth per unit
+  // length (meshgen/sizing.hpp), not by growth alone.
+  opt.gradation = a.gradation > 0 ? a.gradation : bg.sizing.scale * bg.sizing.growth;
   opt.coarsen = a.coarsen;
 
   nlohmann::ordered_json out;

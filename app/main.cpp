@@ -359,7 +359,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   adapt
       ->add_option("--gradation", adapt_args.gradation,
-                   "Largest growth of the size per unit length along an edge (default: the case's mesh.growth)")
+                   "Largest growth of the size per unit length along an edge (default: the runs' mesh's own, "
+                   "mesh.growth times mesh.size_scale)")
       ->check(CLI::PositiveNumber);
   adapt
       ->add_option("--body-faces", adapt_args.body_faces,
