@@ -204,15 +204,16 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
     made["min_dihedral_deg"] = step.summary["min_dihedral_deg"];
     out["attempts"].push_back(made);
     // The cap (the background's bound unless --coarsen) and the body's sizes graded into the
-    // volume set a floor on the count that no scale of the volume's indicator lowers: a goal
-    // below it cannot be met by meshing again.
-    const bool at_floor = sizes.expected_cells > 1.05 * goal;
+    // volume set a floor on the count that no scale of the volume's indicator lowers: the field
+    // is at its coarsest when it expects more than the goal, and meshing again gives the same
+    // mesh unless the corrected goal lies above that floor.
+    const bool at_floor = sizes.expected_cells > 1.05 * goal && goal * a.cells / cells <= sizes.expected_cells;
     if (at_floor)
-      std::cout << "warning: the field at its coarsest gives about " << std::lround(sizes.expected_cells)
-                << " cells, more than the goal"
-                << (a.body_faces > 0 ? " (the body's sizes; fewer --body-faces give fewer)"
-                    : !opt.coarsen   ? " (the background's bound; --coarsen lets the field coarsen)"
-                                     : "")
+      std::cout << "warning: the field at its coarsest gives " << std::lround(cells) << " cells, "
+                << (cells <= a.cells   ? "and a finer one is not expected to come closer"
+                    : a.body_faces > 0 ? "more than asked (the body's sizes; fewer --body-faces give fewer)"
+                    : !opt.coarsen     ? "more than asked (the background's bound; --coarsen lets the field coarsen)"
+                                       : "more than asked")
                 << "\n";
     if (std::abs(cells / a.cells - 1) <= 0.05 || attempt == 3 || at_floor) {
       out["size_field"] = field_path;
