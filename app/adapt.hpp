@@ -20,7 +20,7 @@ struct AdaptArgs {
   std::string variable = "mach";      // mach | density | pressure
   double error_norm = 2;              // p of the L^p interpolation error (0: infinity)
   double min_size = 0, max_size = 0;  // 0: a quarter of the background's smallest bound / its largest
-  double gradation = 0;               // 0: the case's mesh.growth
+  double gradation = 0;               // 0: the runs' mesh's own, mesh.growth times mesh.size_scale
   bool coarsen = false;               // false: no size above the background's bound
   double body_faces = 0;              // > 0: the body's triangles, sized by the wall pressure (body_sizes)
   std::string out;
