@@ -76,12 +76,15 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
       throw io::CaseError(r.dir + ": its mesh is not " + first.dir + "'s (the flows of one adaptation share a mesh)");
   const mesh::TetMesh m = mesh::TetMesh::build(first.raw, first.dir + "/mesh.ftm", /*renumber=*/false);
   const flow::Gas gas{first.c.flow.gamma};
-  std::vector<std::vector<double>> scalars;  // per run, per cell
+  auto per_cell = [&](const std::string& variable) {  // per run, per cell
+    std::vector<std::vector<double>> out(runs.size(), std::vector<double>(size_t(m.n_cells())));
+    for (size_t k = 0; k < runs.size(); ++k)
+      for (size_t i = 0; i < out[k].size(); ++i) out[k][i] = scalar(variable, gas, runs[k].q[i]);
+    return out;
+  };
+  const std::vector<std::vector<double>> scalars = per_cell(a.variable);
   std::cout << "adapting " << m.n_cells() << " cells of " << first.dir << " to the " << a.variable << " of";
   for (const SteadyRun& r : runs) {
-    std::vector<double> f(size_t(m.n_cells()));
-    for (size_t i = 0; i < f.size(); ++i) f[i] = scalar(a.variable, gas, r.q[i]);
-    scalars.push_back(std::move(f));
     const double orders = r.steady.value("residual_drop_orders", std::numeric_limits<double>::quiet_NaN());
     std::cout << " " << r.steady.value("alpha_deg", 0.0) << " deg (" << orders << " orders)";
   }
@@ -147,14 +150,8 @@ nlohmann::ordered_json run_adapt(const AdaptArgs& a) {
   const std::vector<double> lambda = meshgen::node_hessian(m, scalars);
   if (a.body_faces > 0) {
     // The body's own sizes, from the wall pressure of every flow (meshgen::body_sizes).
-    std::vector<std::vector<double>> pressures;
-    for (const SteadyRun& r : runs) {
-      std::vector<double> f(size_t(m.n_cells()));
-      for (size_t i = 0; i < f.size(); ++i) f[i] = scalar("pressure", gas, r.q[i]);
-      pressures.push_back(std::move(f));
-    }
     const meshgen::BodySizes wall =
-        meshgen::body_sizes(m, meshgen::node_hessian(m, pressures), made_with, a.body_faces, opt.min_size);
+        meshgen::body_sizes(m, meshgen::node_hessian(m, per_cell("pressure")), made_with, a.body_faces, opt.min_size);
     double wall_min = std::numeric_limits<double>::infinity();
     for (double h : wall.node_size) wall_min = std::min(wall_min, h);
     std::cout << "body: " << std::lround(wall.expected_faces) << " faces expected (asked " << std::lround(a.body_faces)

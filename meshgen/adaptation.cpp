@@ -86,6 +86,23 @@ void grade(const mesh::TetMesh& m, const std::vector<mesh::Index>& offset, const
     }
   }
 }
+
+// The logarithm x in [lo, hi] of the scale at which count(exp(x)), which falls as x grows, meets
+// the target (to 1e-4, by bisection): lo where even lo's sizes give no more than the target, hi
+// where hi's give it or more.
+template <class Count>
+double log_scale_for(double lo, double hi, double target, const Count& count) {
+  if (count(std::exp(lo)) <= target) return lo;
+  if (!(count(std::exp(hi)) < target)) return hi;
+  double x = hi;
+  for (int it = 0; it < 60; ++it) {
+    x = 0.5 * (lo + hi);
+    const double n = count(std::exp(x));
+    if (std::abs(n / target - 1) < 1e-4) break;
+    (n > target ? lo : hi) = x;
+  }
+  return x;
+}
 }  // namespace
 
 std::vector<double> node_hessian(const mesh::TetMesh& m, const std::vector<std::vector<double>>& fs) {
@@ -128,8 +145,8 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& la
     }
   }
 
-  // h = clip(s lambda^(-e/3)) with e = 3p / (2p + 3), graded; s by bisection (in its logarithm)
-  // so that the expected count is the target.
+  // h = clip(s lambda^(-e/3)) with e = 3p / (2p + 3), graded; s such that the expected count is
+  // the target.
   const double e = std::isinf(opt.error_norm) ? 1.5 : 3 * opt.error_norm / (2 * opt.error_norm + 3);
   std::vector<double> shape(nn);
   double shape_min = std::numeric_limits<double>::infinity(), shape_max = 0;
@@ -161,17 +178,7 @@ AdaptedSizes hessian_sizes(const mesh::TetMesh& m, const std::vector<double>& la
   };
   double lo = std::log(opt.min_size / shape_max), hi = std::log(opt.max_size / shape_min);
   if (!(shape_max > 0)) lo = hi = std::log(opt.max_size);  // a uniform flow: nothing to refine
-  double s = hi;
-  if (sizes_for(std::exp(lo)) <= opt.target_cells) {
-    s = lo;  // even the smallest size everywhere gives fewer cells than asked for
-  } else if (sizes_for(std::exp(hi)) < opt.target_cells) {
-    for (int it = 0; it < 60; ++it) {
-      s = 0.5 * (lo + hi);
-      const double n = sizes_for(std::exp(s));
-      if (std::abs(n / opt.target_cells - 1) < 1e-4) break;
-      (n > opt.target_cells ? lo : hi) = s;
-    }
-  }
+  const double s = log_scale_for(lo, hi, opt.target_cells, sizes_for);
   out.expected_cells = sizes_for(std::exp(s));
   for (size_t n = 0; n < nn; ++n) {
     const double raw = std::exp(s) * shape[n];
@@ -219,26 +226,14 @@ BodySizes body_sizes(const mesh::TetMesh& m, const std::vector<double>& lambda, 
         h[n] = std::clamp(lambda[n] > 0 ? c / std::sqrt(lambda[n]) : cap[n], std::min(min_size, cap[n]), cap[n]);
     return out.calibration * integral(h);
   };
-  // Bisection in log c between "every node at the smallest size" and "every node at its cap".
+  // c between "every node at the smallest size" and "every node at its cap".
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (size_t n = 0; n < nn; ++n)
     if (on_body[n] && lambda[n] > 0)
       lo = std::min(lo, std::log(std::min(min_size, cap[n]) * std::sqrt(lambda[n]))),
       hi = std::max(hi, std::log(cap[n] * std::sqrt(lambda[n])));
   if (!(lo <= hi)) lo = hi = 0;  // no node with a curvature: nothing to refine
-  double c = hi;
-  if (sizes_for(std::exp(hi)) < target_faces) {
-    if (sizes_for(std::exp(lo)) <= target_faces) {
-      c = lo;
-    } else {
-      for (int it = 0; it < 60; ++it) {
-        c = 0.5 * (lo + hi);
-        const double n = sizes_for(std::exp(c));
-        if (std::abs(n / target_faces - 1) < 1e-4) break;
-        (n > target_faces ? lo : hi) = c;
-      }
-    }
-  }
+  const double c = log_scale_for(lo, hi, target_faces, sizes_for);
   out.expected_faces = sizes_for(std::exp(c));
   for (size_t n = 0; n < nn; ++n) out.nodes_refined += on_body[n] && h[n] < cap[n];
   out.node_size = h;
