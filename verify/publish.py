@@ -46,6 +46,7 @@ WHAT = {
     "five_cases": "the note's five damping/inertia cases give the same trim",
     "mesh_sensitivity": "free-oscillation trim on the three named mesh levels, Richardson extrapolation and GCI",
     "mesh_resolved": "static trim on four shoulder-resolved mesh levels (ratio 1.3), Richardson extrapolation and GCI",
+    "mesh_shock_band": "static trim on the shoulder-resolved levels with a band on the bow shock, Richardson extrapolation and GCI",
     "mesh_resolved_free": "free-oscillation trim on the four shoulder-resolved mesh levels, Richardson extrapolation and GCI",
     "initial_angles": "the trim does not depend on the initial angle",
 }

@@ -158,6 +158,9 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   # Four levels that resolve the shoulder, three steady angles each, the longest step: one thread
   # per run, two runs at once (the LU-SGS sweeps are serial).
   step mesh_resolved     "$exe" study cases/study_mesh_resolved.json --out "$out/mesh_resolved" --parallel 2 --json
+  # The same levels with a band of small cells on the bow shock (placed by Billig's correlation):
+  # what resolving the shock ahead of the heat shield does to each level's trim and to the extrapolation.
+  step mesh_shock_band   "$exe" study cases/study_mesh_shock_band.json --out "$out/mesh_shock_band" --parallel 2 --json
   # The same levels' trims from note case 3's free oscillation (the local epsilon as above).
   step mesh_resolved_free "$exe" study cases/study_mesh_resolved_free.json --out "$out/mesh_resolved_free" --json
   # A second, independent family meshed by Gmsh, and whether the two families' extrapolated trims
