@@ -168,6 +168,37 @@ nlohmann::ordered_json bow_shock_summary(const mesh::TetMesh& m, const std::vect
           {"upstream_of_front_plane", rows}};
 }
 
+// The body's largest wall Cp against Rayleigh's pitot value, the total pressure behind a normal
+// shock (meshgen::newtonian_cp_max): no point of a steady inviscid flow's wall exceeds it, so the
+// excess is total pressure that the captured bow shock and the reconstruction behind it made
+// instead of losing. Coarse shock cells give several per cent; a band of small cells on the shock
+// (mesh.shock_band_size) removes most of it. Collective: each rank's owned body faces.
+nlohmann::ordered_json stagnation_summary(const mesh::TetMesh& m, const std::vector<double>& p_wall,
+                                          const flow::FreeStream& fs, mesh::Index owned_cells) {
+  std::vector<double> mine{-HUGE_VAL, 0.0, 0.0, 0.0};  // Cp, then the face's centroid
+  for (mesh::Index f = m.n_interior_faces; f < m.n_faces(); ++f) {
+    const size_t b = size_t(f - m.n_interior_faces);
+    if (m.boundary_tag[b] != mesh::kBody || m.face_owner[f] >= owned_cells) continue;
+    const double cp = (p_wall[b] - fs.pressure()) / fs.dynamic_pressure();
+    if (cp <= mine[0]) continue;
+    const Eigen::Vector3d c = (m.x[m.face_nodes[f][0]] + m.x[m.face_nodes[f][1]] + m.x[m.face_nodes[f][2]]) / 3.0;
+    mine = {cp, c.x(), c.y(), c.z()};
+  }
+  const std::vector<double> all = gather_on_root(mine);
+  if (!ranks().root()) return {};
+  size_t best = 0;
+  for (size_t k = 4; k < all.size(); k += 4)
+    if (all[k] > all[best]) best = k;
+  const double pitot = meshgen::newtonian_cp_max(fs.mach, fs.gas.gamma), cp = all[best];
+  std::cout << "  largest wall Cp " << cp << " at (" << all[best + 1] << ", " << all[best + 2] << ", " << all[best + 3]
+            << "): " << 100.0 * (cp / pitot - 1.0) << " % from Rayleigh's pitot value " << pitot
+            << " (no steady inviscid wall exceeds it)\n";
+  return {{"cp_max", cp},
+          {"cp_pitot", pitot},
+          {"cp_max_over_pitot", cp / pitot},
+          {"at", {all[best + 1], all[best + 2], all[best + 3]}}};
+}
+
 // The steady start kept for runs of the same mesh and flow (steady.start_from): what it depends
 // on (the geometry, mesh, flow and steady keys and the cell count), the state, the residual's
 // held cells and limiter, and the summary of the iterations. Taking it is the same bits as
@@ -538,6 +569,7 @@ void start_and_move(const io::Case& c, const Placement& place, mesh::TetMesh& mo
     const flow::FreeStream& fs = residual.config().free_stream;
     place.write_fields(dir + "/fields.vtu", moving, q, fs, &fallback_steps, &rho_residual);
     place.write_surface(dir + "/surface.vtu", moving, p_wall, fs);
+    s["steady"]["stagnation"] = stagnation_summary(moving, p_wall, fs, place.owned_cells());
   };
   const std::string fingerprint = steady_fingerprint(c, m.n_cells());
   // (distributed: each rank's piece of it, taken only if every rank has its own)

@@ -82,6 +82,19 @@ JSON
   check "$mode: motion history" test "$(wc -l <"$work/$mode/history_motion.csv")" -ge 10
 done
 check "free: incomplete" grep -q '"status": "incomplete"' "$work/free/summary.json"
+# The steady start's largest wall Cp: the body surface's largest, beside Rayleigh's pitot value.
+check "free: largest wall Cp and the pitot value" python3 - "$work/free" <<'EOF'
+import json, re, sys
+d = sys.argv[1]
+st = json.load(open(d + "/summary.json"))["steady"]["stagnation"]
+m, g = json.load(open(d + "/case.json"))["flow"]["mach"], 1.4
+p02 = ((g + 1) ** 2 * m * m / (4 * g * m * m - 2 * (g - 1))) ** (g / (g - 1)) * (1 - g + 2 * g * m * m) / (g + 1)
+head = open(d + "/surface.vtu", "rb").read(4000).decode("latin-1")
+cp_max = float(re.search(r'Name="cp"[^>]*RangeMax="([^"]+)"', head).group(1))
+assert abs(st["cp_pitot"] - (p02 - 1) / (0.5 * g * m * m)) < 1e-12, st
+assert abs(st["cp_max"] - cp_max) < 1e-9 * abs(cp_max), (st, cp_max)
+assert abs(st["cp_max_over_pitot"] - st["cp_max"] / st["cp_pitot"]) < 1e-15, st
+EOF
 # Fields at steps 0, 4, 8 and the last (10), and a .pvd naming them all.
 check "free: field series" test "$(grep -c '<DataSet' "$work/free/fields.pvd")" = 4
 check "free: series files" test -f "$work/free/fields_10.vtu"
