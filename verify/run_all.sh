@@ -173,6 +173,9 @@ shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two famili
   step adapt             "$exe" adapt "${r1}23" "${r1}24.5" "${r1}26" --cells 350000 --out "$out/adapt" --json
   step adapt_trim        "$exe" study "$out/adapt/study.json" --out "$out/adapt_trim" --parallel 2 --json
   step adaptation        "$exe" verify adaptation --studies "$out/mesh_resolved" "$out/adapt_trim" --json
+  # The same adapted mesh against the finest level that resolves the bow shock too (the adaptation
+  # refines the shock; the uniform family above does not): whether the verdict depends on the reference.
+  step adaptation_shock_band "$exe" verify adaptation --studies "$out/mesh_shock_band" "$out/adapt_trim" --json
   # The trim under each discretisation choice on one mesh: the uncertainty table's rows.
   step discretisation    "$exe" study cases/study_discretisation.json --out "$out/discretisation" --parallel 2 --json
   # The note's method as the note writes it (cases/note_method_case*.json): case 3 on the medium
