@@ -171,8 +171,8 @@ nlohmann::ordered_json bow_shock_summary(const mesh::TetMesh& m, const std::vect
 // The body's largest wall Cp against Rayleigh's pitot value, the total pressure behind a normal
 // shock (meshgen::newtonian_cp_max): no point of a steady inviscid flow's wall exceeds it, so the
 // excess is total pressure that the captured bow shock and the reconstruction behind it made
-// instead of losing. Coarse shock cells give several per cent; a band of small cells on the shock
-// (mesh.shock_band_size) removes most of it. Collective: each rank's owned body faces.
+// instead of losing: how far the mesh under-resolves the shock (mesh.shock_band_size refines it;
+// docs/findings/2026-12-25-bow-shock-band.md). Collective: each rank's owned body faces.
 nlohmann::ordered_json stagnation_summary(const mesh::TetMesh& m, const std::vector<double>& p_wall,
                                           const flow::FreeStream& fs, mesh::Index owned_cells) {
   std::vector<double> mine{-HUGE_VAL, 0.0, 0.0, 0.0};  // Cp, then the face's centroid

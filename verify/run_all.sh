@@ -125,7 +125,7 @@ if [ "$profile" = full ]; then
 moving-mesh checks on the medium capsule (1000 steps), the consistency check on the coarse, medium and fine \
 meshes (on the fine one also with Steger-Warming's flux), frame invariance (coarse) and uniqueness (coarse and medium) at 24 deg, the trim solver against three steady angles (coarse and medium), the distributed solver on two MPI ranks against one process (coarse), free against forced pitch damping at four reduced frequencies (coarse), steady flows to 10 orders from 15 to 30 deg \
 (coarse and medium), the five note cases, the note's method as written (case 3 on the medium mesh, the five cases on the coarse one, with and without the positivity fallback) and the ablation from it, the initial-angle and mesh-sensitivity studies run to trim, the static mesh study on four \
-shoulder-resolved levels by CGAL and on four by Gmsh, and whether the two families agree within their GCIs, a mesh adapted to the first level's flows against the finest level's trim, the static trim under eight discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
+shoulder-resolved levels by CGAL (without and with a band on the bow shock) and on four by Gmsh, and whether the CGAL and Gmsh families agree within their GCIs, a mesh adapted to the first level's flows against each CGAL family's finest level's trim, the static trim under eight discretisation choices; the robustness sweep (medium capsule, impulsive starts) is also the force-measuring sweep."
   verify/mesh_levels.sh "$exe" "$out/mesh_levels" >"$out/mesh_levels.txt" 2>&1
   step mms               "$exe" verify mms --json
   step freestream_fixed  "$exe" verify freestream-fixed --json
