@@ -537,9 +537,22 @@ long Residual::face_fluxes(const std::vector<State>& q, const std::vector<double
   // ones listed (every face, in one process).
   const mesh::Index active = active_interior_faces_, count = active + mesh::Index(active_boundary_faces_.size());
   const mesh::Index* boundary = active_boundary_faces_.data();
+  // The interior faces come in owner order, so the owner's values stream and the neighbour's are
+  // a cache miss a face: the face-scope loops ask for the neighbour's cell value, nodal mean and
+  // nodes kPrefetchFaces faces ahead, and for the node opposite the face half as far ahead (its
+  // index is in cache by then). The cell-scope limiter's face values stream.
+  const bool prefetch = kMode != FaceMode::CellLimited && config_.order == 2;
+  const mesh::Index prefetched = std::max<mesh::Index>(active - kPrefetchFaces, 0);
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
   for (mesh::Index i = 0; i < count; ++i) {
     const mesh::Index f = i < active ? i : boundary[i - active];
+    if (prefetch && i < prefetched) {
+      const mesh::Index far = m.face_neighbour[i + kPrefetchFaces], g = i + kPrefetchFaces / 2;
+      __builtin_prefetch(&cell_w_[far]);
+      __builtin_prefetch(&node_mean_[far]);
+      __builtin_prefetch(&m.cell_nodes[far]);
+      __builtin_prefetch(&node_w_[m.cell_nodes[m.face_neighbour[g]][neighbour_local_[g]]]);
+    }
     const double area = m.face_area[f].norm();
     const Vec3 n = m.face_area[f] * (1.0 / area);
     const double a_t = moving ? face_speed[f] : 0.0;
