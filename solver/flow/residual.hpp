@@ -246,8 +246,8 @@ class Residual {
   template <FaceMode kMode>
   PrimitiveArray face_value(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
   PrimitiveArray face_value_any(mesh::Index c, int k, const PrimitiveArray& w_other, mesh::Index f, int side) const;
-  // The face loop: each face's flux F . S into face_flux_; returns the faces that fell back.
   static constexpr mesh::Index kPrefetchFaces = 16;  // how far ahead face_fluxes asks for the neighbour's values
+  // The face loop: each face's flux F . S into face_flux_; returns the faces that fell back.
   template <FaceMode kMode>
   long face_fluxes(const std::vector<State>& q, const std::vector<double>& face_speed);
   PrimitiveArray boundary_neighbour(mesh::Index f) const;  // mean nodal value of face f
